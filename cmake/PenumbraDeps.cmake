@@ -1,0 +1,35 @@
+# Finds every Debian 12 package the build uses and generates the GL 4.5 core loader with glad.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(glfw3 3.3 REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(TinyGLTF REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+if(PENUMBRA_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+endif()
+if(PENUMBRA_BENCHMARKS)
+  find_package(benchmark REQUIRED CONFIG)
+endif()
+
+# glad 2 (python3-glad) writes the loader at configure time; --reproducible keeps it offline.
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(PENUMBRA_GLAD_DIR "${CMAKE_BINARY_DIR}/glad")
+if(NOT EXISTS "${PENUMBRA_GLAD_DIR}/src/gl.c")
+  execute_process(
+    COMMAND "${GLAD_EXECUTABLE}" --reproducible --quiet --api gl:core=4.5
+            --extensions GL_KHR_debug,GL_ARB_clip_control --out-path "${PENUMBRA_GLAD_DIR}" c
+    RESULT_VARIABLE glad_result OUTPUT_QUIET ERROR_VARIABLE glad_error)
+  if(NOT glad_result EQUAL 0)
+    message(FATAL_ERROR "glad failed to generate the GL loader: ${glad_error}")
+  endif()
+endif()
+add_library(penumbra_glad STATIC "${PENUMBRA_GLAD_DIR}/src/gl.c")
+target_include_directories(penumbra_glad SYSTEM PUBLIC "${PENUMBRA_GLAD_DIR}/include")
+set_target_properties(penumbra_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,11 @@
+# One test binary per module, mirroring the tree. Shared helpers live in tests/testing.
+add_library(penumbra_testing STATIC testing/test_main.cpp testing/paths.cpp)
+target_include_directories(penumbra_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(penumbra_testing PUBLIC penumbra_options penumbra::core GTest::gtest)
+target_compile_definitions(penumbra_testing PRIVATE
+  PENUMBRA_SHARED_DIR="${PENUMBRA_SHARED_DIR}"
+  PENUMBRA_CONTENT_DIR="${PENUMBRA_CONTENT_DIR}"
+  PENUMBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PENUMBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+add_subdirectory(core)
