@@ -2,8 +2,7 @@
 
 add_library(penumbra_options INTERFACE)
 target_compile_options(penumbra_options INTERFACE -Wall -Wextra)
-target_compile_definitions(penumbra_options INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE=0
-                                                      GLM_ENABLE_EXPERIMENTAL)
+target_compile_definitions(penumbra_options INTERFACE GLM_ENABLE_EXPERIMENTAL)
 if(PENUMBRA_SANITIZE)
   target_compile_options(penumbra_options INTERFACE -fsanitize=address,undefined
                                                     -fno-omit-frame-pointer

@@ -1,1 +1,10 @@
-# engine modules
+# Engine features, each a library with one public header folder and its own tests.
+foreach(mod scene animation shadow render debug_ui)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${mod}/CMakeLists.txt")
+    add_subdirectory(${mod})
+  endif()
+endforeach()
+# The shadow module's GL half builds on render; its CPU half (modules/shadow) has no GL.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/shadow/gpu/CMakeLists.txt")
+  add_subdirectory(shadow/gpu)
+endif()

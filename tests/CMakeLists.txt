@@ -1,5 +1,5 @@
 # One test binary per module, mirroring the tree. Shared helpers live in tests/testing.
-add_library(penumbra_testing STATIC testing/test_main.cpp testing/paths.cpp)
+add_library(penumbra_testing STATIC testing/test_main.cpp testing/paths.cpp testing/golden.cpp)
 target_include_directories(penumbra_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(penumbra_testing PUBLIC penumbra_options penumbra::core GTest::gtest)
 target_compile_definitions(penumbra_testing PRIVATE
@@ -8,4 +8,9 @@ target_compile_definitions(penumbra_testing PRIVATE
   PENUMBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PENUMBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-add_subdirectory(core)
+foreach(dir core ecs platform gpu assets module app scene animation shadow shadow_gpu render debug_ui
+            sample flythrough tools)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,14 @@
+# modules/animation: clip sampling, blending, joint palettes, morph targets and CPU skinning.
+# Pure functions over the engine-native glTF structs (penumbra::assets, model.hpp); no GL, no ECS.
+penumbra_library(animation
+  SOURCES
+    src/sampler.cpp
+    src/clip.cpp
+    src/pose.cpp
+    src/blend.cpp
+    src/palette.cpp
+    src/morph.cpp
+    src/skinning_reference.cpp
+    src/skinning_input.cpp
+    src/skinning_fast.cpp
+  DEPS penumbra::core penumbra::assets glm::glm)
