@@ -1,0 +1,95 @@
+// The forward renderer: depth pre-pass, an optional visibility (LI) pass plugged in by the
+// shadow module, shading (diffuse + specular × LI, then ambient), sRGB output. One code path for
+// windows and headless runs: everything renders into an offscreen target, which present()
+// blits to the window or read_color() reads back.
+#pragma once
+
+#include "penumbra/core/image.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/gpu/framebuffer.hpp"
+#include "penumbra/gpu/pass_timer.hpp"
+#include "penumbra/gpu/shader_library.hpp"
+#include "penumbra/render/render_pass.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace penumbra::render {
+
+struct RendererOptions {
+    int width = 1280, height = 720;
+    std::vector<std::filesystem::path> shader_dirs; // content/shaders
+    glm::vec3 ambient{0.03f};
+    glm::vec3 clear_color{0.02f, 0.025f, 0.03f}; // linear
+    gpu::TimingMode timing = gpu::TimingMode::TimerQuery;
+    bool hot_reload = true;
+    bool depth_prepass = true; // switch: shading with depth EQUAL against the pre-pass
+};
+
+enum class DebugView : int { None = 0, LiBuffer = 1 };
+
+struct RenderStats {
+    size_t triangles = 0;
+    UploadStats upload;
+    double upload_ms = 0.0, submit_ms = 0.0; // CPU
+};
+
+class Renderer {
+public:
+    static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
+    ~Renderer();
+
+    void resize(int width, int height);
+    // Draws the registry's WorldGeometry and SphereLights from `camera`.
+    void render(ecs::Registry& reg, const scene::CameraView& camera);
+    // Blits the frame to the window's default framebuffer (windowed contexts).
+    void present(int window_width, int window_height);
+
+    void set_visibility_pass(VisibilityPass* pass) { visibility_ = pass; }
+    VisibilityPass* visibility_pass() const { return visibility_; }
+    // Overlays run in the order added, after shading (nullptr entries are skipped).
+    void add_overlay(OverlayPass* pass) { overlays_.push_back(pass); }
+    void remove_overlay(OverlayPass* pass) { std::erase(overlays_, pass); }
+    void set_debug_view(DebugView v) { debug_view_ = v; }
+    DebugView debug_view() const { return debug_view_; }
+    RendererOptions& options() { return options_; }
+
+    Image8 read_color() const;             // sRGB RGBA8, top row first
+    std::vector<float> read_depth() const; // reversed-Z depth, top row first
+    // LI layer as values in [0,255] (clamped), top row first.
+    std::vector<float> read_li(int layer) const;
+
+    gpu::ShaderLibrary& shaders() { return *shaders_; }
+    gpu::PassTimer& timer() { return timer_; }
+    GpuScene& gpu_scene() { return scene_; }
+    const RenderStats& stats() const { return stats_; }
+    const std::vector<LightInfo>& lights() const { return lights_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    Renderer() = default;
+    Status init(const RendererOptions& options);
+    void create_targets();
+    void draw_meshes(const gpu::Program& program, bool with_materials);
+
+    RendererOptions options_;
+    std::unique_ptr<gpu::ShaderLibrary> shaders_;
+    gpu::ProgramHandle depth_program_, forward_program_;
+    gpu::PassTimer timer_;
+    GpuScene scene_;
+    gpu::Buffer frame_ubo_;
+    gpu::Texture color_, depth_, li_;
+    gpu::Framebuffer frame_fbo_;
+    std::vector<gpu::Framebuffer> li_fbos_;
+    gpu::Texture white_;
+    std::vector<LightInfo> lights_;
+    VisibilityPass* visibility_ = nullptr;
+    std::vector<OverlayPass*> overlays_;
+    DebugView debug_view_ = DebugView::None;
+    RenderStats stats_;
+    int width_ = 0, height_ = 0;
+};
+
+} // namespace penumbra::render

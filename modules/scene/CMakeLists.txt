@@ -1,0 +1,3 @@
+penumbra_library(scene
+  SOURCES src/camera.cpp src/instantiate.cpp
+  DEPS penumbra::core penumbra::ecs penumbra::assets glm::glm)

@@ -1,0 +1,76 @@
+#include "penumbra/scene/camera.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace penumbra::scene {
+
+glm::mat4 perspective_reversed_infinite(float yfov, float aspect, float znear) {
+    float f = 1.0f / std::tan(yfov * 0.5f);
+    glm::mat4 m(0.0f);
+    m[0][0] = f / aspect;
+    m[1][1] = f;
+    m[2][3] = -1.0f; // w_clip = -z_view
+    m[3][2] = znear; // z_clip = znear, so z_ndc = znear / -z_view: 1 at the near plane, 0 at ∞
+    return m;
+}
+
+namespace {
+
+CameraView finish(const glm::mat4& world, const CameraParams& params, int width, int height) {
+    CameraView v;
+    v.width = std::max(width, 1);
+    v.height = std::max(height, 1);
+    v.view = glm::inverse(world);
+    v.proj =
+        perspective_reversed_infinite(params.yfov, float(v.width) / float(v.height), params.znear);
+    v.view_proj = v.proj * v.view;
+    v.inv_view_proj = glm::inverse(v.view_proj);
+    v.position = glm::vec3(world[3]);
+    v.forward = -glm::normalize(glm::vec3(world[2]));
+    v.znear = params.znear;
+    v.yfov = params.yfov;
+    return v;
+}
+
+} // namespace
+
+CameraView make_view(const glm::mat4& camera_world, const CameraParams& params, int width,
+                     int height) {
+    // Remove scale from the node matrix: a camera's view must be rigid.
+    glm::mat4 w = camera_world;
+    for (int i = 0; i < 3; ++i) {
+        glm::vec3 axis(w[i]);
+        float len = glm::length(axis);
+        if (len > 0.0f) w[i] = glm::vec4(axis / len, 0.0f);
+    }
+    return finish(w, params, width, height);
+}
+
+CameraView look_at(glm::vec3 eye, glm::vec3 target, const CameraParams& params, int width,
+                   int height) {
+    glm::vec3 fwd = target - eye;
+    if (glm::length(fwd) < 1e-6f) fwd = {0.0f, 0.0f, -1.0f};
+    fwd = glm::normalize(fwd);
+    glm::vec3 up(0.0f, 1.0f, 0.0f);
+    if (std::abs(glm::dot(fwd, up)) > 0.999f) up = {0.0f, 0.0f, -1.0f};
+    glm::mat4 view = glm::lookAt(eye, eye + fwd, up);
+    return finish(glm::inverse(view), params, width, height);
+}
+
+CameraView frame_bounds(const Aabb& bounds, const CameraParams& params, int width, int height) {
+    Aabb b = bounds.empty() ? Aabb{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
+    float radius = std::max(b.radius(), 1e-3f);
+    float aspect = float(std::max(width, 1)) / float(std::max(height, 1));
+    float half =
+        0.5f * std::min(params.yfov, 2.0f * std::atan(std::tan(params.yfov * 0.5f) * aspect));
+    float dist = radius / std::sin(half) * 1.05f;
+    glm::vec3 dir = glm::normalize(glm::vec3(0.6f, 0.55f, 1.0f));
+    CameraParams p = params;
+    p.znear = std::max(1e-4f, std::min(params.znear, dist * 0.01f));
+    return look_at(b.center() + dir * dist, b.center(), p, width, height);
+}
+
+} // namespace penumbra::scene

@@ -1,0 +1,3 @@
+penumbra_test(platform
+  SOURCES test_input.cpp test_file_watcher.cpp test_context.cpp
+  DEPS penumbra::platform)
