@@ -1,0 +1,6 @@
+# Shadow module, CPU half: adjacency, silhouettes, penumbra wedges, the LI evaluation model and
+# brute-force references. No GL in here (the GPU LI pass lives with the renderer).
+penumbra_library(shadow
+  SOURCES src/adjacency.cpp src/silhouette.cpp src/wedge.cpp src/frame.cpp src/visibility.cpp
+          src/reference.cpp
+  DEPS penumbra::core glm::glm)

@@ -1,0 +1,30 @@
+// Hard stencil shadow volumes [§3] from each light's centre, as a method of their own and as the
+// reference the radius-0 wedges must equal. Z-fail with both caps (Everitt & Kilgard): back faces
+// increment and front faces decrement where they fail the depth test, which is correct wherever
+// the camera is, and the infinite far plane keeps the far cap. A pixel is lit for light k when its
+// count is 0. Results go to the same LI layers the wedges use (255 lit, 0 shadowed; the mix layer
+// sums 255/n per lit light), so the shading pass does not know which method ran.
+#pragma once
+
+#include "penumbra/gpu/vertex_array.hpp"
+#include "penumbra/render/render_pass.hpp"
+#include "penumbra/shadow/shadow_system.hpp"
+
+namespace penumbra::shadow {
+
+class VolumeLiPass : public render::VisibilityPass {
+public:
+    explicit VolumeLiPass(const ShadowSystem& system) : system_(system) {}
+    std::string_view name() const override { return "hard"; }
+    render::VisibilityMode mode() const override;
+    void execute(render::FrameContext& ctx) override;
+
+private:
+    const ShadowSystem& system_;
+    gpu::ProgramHandle volume_program_, constant_program_;
+    bool failed_ = false;
+    gpu::Buffer vertices_;
+    gpu::VertexArray vao_, empty_vao_;
+};
+
+} // namespace penumbra::shadow

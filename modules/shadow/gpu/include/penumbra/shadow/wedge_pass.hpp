@@ -1,0 +1,46 @@
+// The GPU half of the penumbra wedges [§4]: a render::VisibilityPass that uploads the frame's
+// wedges (SSBO) and hull triangles (VBO) and, per light, rasterizes them into the renderer's LI
+// array with additive blending. The LI layer is cleared to 255·LI(eye) (the camera may be in a
+// penumbra or umbra: no capping, [§8]); each fragment adds round(k·(s_i − s_f)) for the segment
+// eye → scene point, clipped analytically against its wedge. Hulls near the camera are drawn
+// with back faces and no depth test (their front faces may be behind the eye or clipped by the
+// near plane), the rest with front faces against the depth pre-pass.
+#pragma once
+
+#include "penumbra/gpu/buffer.hpp"
+#include "penumbra/gpu/framebuffer.hpp"
+#include "penumbra/gpu/texture.hpp"
+#include "penumbra/gpu/vertex_array.hpp"
+#include "penumbra/render/render_pass.hpp"
+#include "penumbra/shadow/shadow_system.hpp"
+
+namespace penumbra::shadow {
+
+struct WedgePassOptions {
+    bool wireframe =
+        false; // debug view: draw hulls as lines into the LI buffer (visualises wedges)
+};
+
+class WedgeLiPass : public render::VisibilityPass {
+public:
+    explicit WedgeLiPass(const ShadowSystem& system) : system_(system) {}
+    std::string_view name() const override { return "wedges"; }
+    render::VisibilityMode mode() const override;
+    void execute(render::FrameContext& ctx) override;
+    double upload_ms() const { return upload_ms_; }
+
+private:
+    Status ensure_program(gpu::ShaderLibrary& shaders);
+    void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale);
+
+    const ShadowSystem& system_;
+    gpu::ProgramHandle program_;
+    bool program_failed_ = false;
+    gpu::Buffer wedges_, vertices_;
+    gpu::VertexArray vao_;
+    gpu::Texture depth_copy_;
+    gpu::Framebuffer copy_fbo_;
+    double upload_ms_ = 0.0;
+};
+
+} // namespace penumbra::shadow

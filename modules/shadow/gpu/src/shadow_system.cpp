@@ -1,0 +1,346 @@
+// ShadowSystem: adjacency cache per caster, then per (light, caster) pair the silhouette, the
+// loops, the wedges and the cap crossings of the segment light → eye, in parallel; then a serial
+// merge into the frame arrays (light order, global wedge indices, far/near hull split).
+#include "penumbra/shadow/shadow_system.hpp"
+
+#include "penumbra/core/clock.hpp"
+#include "penumbra/core/limits.hpp"
+#include "penumbra/core/log.hpp"
+#include "penumbra/scene/components.hpp"
+#include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/li_eval.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace penumbra::shadow {
+
+struct ShadowSystem::Caster {
+    uint64_t topology_version = 0;
+    MeshAdjacency adjacency;
+    bool valid = false;
+    std::vector<glm::vec3> positions; // this frame's deformed positions (a copy: jobs read it)
+    TrianglePlanes planes;
+    scene::Aabb bounds;
+    bool seen = false;
+};
+
+struct ShadowSystem::PairWork {
+    size_t light = 0;
+    Caster* caster = nullptr;
+    std::vector<uint8_t> lit;
+    std::vector<SilhouetteEdge> edges;
+    LoopScratch loop_scratch;
+    SilhouetteLoops loops;
+    WedgeScratch wedge_scratch;
+    WedgeOutput out;
+    int eye_caps = 0;
+    std::vector<glm::vec4> volume;
+    double silhouette_ms = 0.0, wedge_ms = 0.0;
+};
+
+namespace {
+
+// Does the segment a→b cross triangle (p0, p1, p2)? (Möller–Trumbore, both windings.)
+bool segment_hits_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
+    glm::vec3 d = b - a;
+    glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
+    glm::vec3 h = glm::cross(d, e2);
+    float det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-20f) return false;
+    float inv = 1.0f / det;
+    glm::vec3 s = a - p0;
+    float u = glm::dot(s, h) * inv;
+    if (u < 0.0f || u > 1.0f) return false;
+    glm::vec3 q = glm::cross(s, e1);
+    float v = glm::dot(d, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return false;
+    float t = glm::dot(e2, q) * inv;
+    return t > 0.0f && t < 1.0f;
+}
+
+bool segment_hits_box(glm::vec3 a, glm::vec3 b, const scene::Aabb& box) {
+    if (box.empty()) return false;
+    glm::vec3 d = b - a;
+    float t0 = 0.0f, t1 = 1.0f;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-30f) {
+            if (a[i] < box.min[i] || a[i] > box.max[i]) return false;
+            continue;
+        }
+        float ta = (box.min[i] - a[i]) / d[i], tb = (box.max[i] - a[i]) / d[i];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+// Light-facing triangles of one caster that the segment a→b crosses: each is a crossing of the
+// shadow volume's cap, where LI drops by one without a wedge (li_eval.hpp).
+int count_caps(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
+               const std::vector<uint8_t>& lit, const scene::Aabb& bounds, glm::vec3 a,
+               glm::vec3 b) {
+    if (!segment_hits_box(a, b, bounds)) return 0;
+    int caps = 0;
+    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
+        if (!lit[t]) continue;
+        const uint32_t* tri = &adj.triangles[size_t(t) * 3];
+        caps += segment_hits_triangle(a, b, pos[tri[0]], pos[tri[1]], pos[tri[2]]);
+    }
+    return caps;
+}
+
+// Closed shadow volume of the light-facing triangles [§3]: near cap (the lit triangles), far cap
+// (the lit triangles projected to infinity, winding reversed: unlike the unlit triangles this
+// closes the volume of open casters too) and one quad per silhouette edge A->B, wound
+// (B, A, A∞, B∞) so its normal is the wedge's quad normal n = cross(A - c, B - A), out of it.
+void build_volume(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
+                  const std::vector<uint8_t>& lit, const std::vector<SilhouetteEdge>& edges,
+                  glm::vec3 c, std::vector<glm::vec4>& out) {
+    out.clear();
+    // Triangles hold input-vertex indices (representatives); silhouette edges hold welded ids.
+    // Finite vertices are pushed away from the light by scaling about its centre: the sides stay
+    // on the same light rays (the shadow is unchanged) while the near cap moves just behind the
+    // lit surface it came from, which is then outside its own volume instead of z-fighting it.
+    auto away = [&](glm::vec3 v) { return c + (v - c) * 1.001f; };
+    auto p = [&](uint32_t welded) { return away(pos[adj.position_index(welded)]); };
+    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
+        if (!lit[t]) continue;
+        const uint32_t* tri = &adj.triangles[size_t(t) * 3];
+        for (int k = 0; k < 3; ++k)
+            out.push_back(glm::vec4(away(pos[tri[k]]), 1.0f));
+        for (int k = 2; k >= 0; --k)
+            out.push_back(glm::vec4(pos[tri[k]] - c, 0.0f));
+    }
+    for (const SilhouetteEdge& e : edges) {
+        glm::vec3 a = p(e.v0), b = p(e.v1);
+        glm::vec4 ai(a - c, 0.0f), bi(b - c, 0.0f);
+        out.insert(out.end(), {glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), bi});
+        out.insert(out.end(), {glm::vec4(a, 1.0f), bi, ai});
+    }
+}
+
+// Where the LI integration of a point query starts: just off the light centre towards the point.
+// The light's centre is lit and outside every wedge for radius > 0 (it lies in the sector
+// opposite the penumbra), but with radius 0 every wedge plane passes through it, so a segment
+// starting exactly there is degenerate. Nudged along the segment it crosses no wedge plane when
+// radius = 0 (planes through c meet the line c→x only at c) and stays inside the light sphere
+// otherwise.
+glm::vec3 query_start(const ShadowLight& light, glm::vec3 x) {
+    glm::vec3 d = x - light.centre;
+    float len = glm::length(d);
+    if (len <= 0.0f) return light.centre;
+    float step = light.radius > 0.0f ? 0.25f * light.radius : 1e-5f * len;
+    return light.centre + d * (std::min(step, 0.5f * len) / len);
+}
+
+bool near_eye(const GpuWedge& w, glm::vec3 eye, float radius) {
+    return li::plane_distance(w.front, eye) <= radius &&
+           li::plane_distance(w.back, eye) <= radius && li::plane_distance(w.left, eye) <= radius &&
+           li::plane_distance(w.right, eye) <= radius;
+}
+
+} // namespace
+
+ShadowSystem::ShadowSystem() = default;
+ShadowSystem::~ShadowSystem() = default;
+
+void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, float near_radius) {
+    Stopwatch wall;
+    timings_ = {};
+    frame_.wedges.clear();
+    frame_.vertices.clear();
+    frame_.lights.clear();
+    frame_.volume_vertices.clear();
+    frame_.silhouette_lines.clear();
+    frame_.eye = eye;
+
+    // Lights in file order.
+    std::vector<ShadowLight> lights;
+    for (ecs::Entity e : scene::lights_in_order(reg)) {
+        const auto& l = reg.get<scene::SphereLight>(e);
+        if (!l.enabled || lights.size() == ::penumbra::limits::kMaxLights) continue;
+        lights.push_back({glm::vec3(reg.get<scene::WorldTransform>(e).value[3]),
+                          std::max(0.0f, l.radius * settings_.radius_scale)});
+    }
+
+    // Casters: refresh adjacency when the topology changed, copy this frame's positions.
+    for (auto& [e, c] : casters_)
+        c->seen = false;
+    std::vector<Caster*> active;
+    Stopwatch adj_clock;
+    bool rebuilt = false;
+    reg.view<scene::WorldGeometry>().each([&](ecs::Entity e, scene::WorldGeometry& g) {
+        if (!g.casts_shadows || g.positions.empty() || g.indices.size() < 3) return;
+        auto& slot = casters_[e];
+        if (!slot) slot = std::make_unique<Caster>();
+        Caster& c = *slot;
+        c.seen = true;
+        if (c.topology_version != g.topology_version ||
+            c.adjacency.vertex_count != g.positions.size()) {
+            auto adj = build_adjacency(g.positions, g.indices, settings_.adjacency);
+            c.topology_version = g.topology_version;
+            c.valid = bool(adj);
+            rebuilt = true;
+            if (adj) {
+                c.adjacency = std::move(*adj);
+                const auto& st = c.adjacency.stats;
+                if (st.open_edges || st.non_manifold_edges)
+                    log::debug("shadow", "caster has {} open and {} non-manifold edges",
+                               st.open_edges, st.non_manifold_edges);
+            } else {
+                log::warn("shadow", "caster skipped: {}", adj.error().message);
+            }
+        }
+        if (!c.valid) return;
+        c.positions = g.positions;
+        c.bounds = g.bounds;
+        active.push_back(&c);
+    });
+    std::erase_if(casters_, [](const auto& kv) { return !kv.second->seen; });
+    if (rebuilt) timings_.adjacency_ms = adj_clock.elapsed_ms();
+    timings_.casters = uint32_t(active.size());
+
+    if (!settings_.enabled || lights.empty()) {
+        for (const auto& l : lights)
+            frame_.lights.push_back({l});
+        timings_.wall_ms = wall.elapsed_ms();
+        return;
+    }
+
+    // Triangle planes once per caster (shared by every light).
+    size_t grain = settings_.parallel ? 1 : active.size() + 1;
+    jobs.parallel_for(active.size(), grain, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i)
+            compute_triangle_planes(active[i]->adjacency, active[i]->positions, active[i]->planes);
+    });
+    for (Caster* c : active)
+        timings_.triangles += c->adjacency.triangle_count;
+
+    // One work item per (light, caster); work items keep their buffers between frames.
+    size_t npairs = lights.size() * active.size();
+    while (pairs_.size() < npairs)
+        pairs_.push_back(std::make_unique<PairWork>());
+    for (size_t l = 0; l < lights.size(); ++l)
+        for (size_t c = 0; c < active.size(); ++c) {
+            PairWork& w = *pairs_[l * active.size() + c];
+            w.light = l;
+            w.caster = active[c];
+        }
+    grain = settings_.parallel ? 1 : npairs + 1;
+    jobs.parallel_for(npairs, grain, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            PairWork& w = *pairs_[i];
+            const ShadowLight& light = lights[w.light];
+            const Caster& c = *w.caster;
+            Stopwatch sil;
+            compute_facing(c.planes, light.centre, w.lit);
+            find_silhouette_edges(c.adjacency, w.lit, w.edges);
+            chain_loops(c.adjacency, c.positions, light.centre, w.edges, w.loop_scratch, w.loops);
+            w.silhouette_ms = sil.elapsed_ms();
+            Stopwatch wed;
+            w.out.clear();
+            if (settings_.build_wedges) {
+                build_wedges(c.adjacency, c.positions, w.loops, light, settings_.wedges,
+                             w.wedge_scratch, w.out);
+                w.eye_caps = count_caps(c.adjacency, c.positions, w.lit, c.bounds,
+                                        query_start(light, eye), eye);
+            }
+            if (settings_.build_volumes)
+                build_volume(c.adjacency, c.positions, w.lit, w.edges, light.centre, w.volume);
+            else
+                w.volume.clear();
+            w.wedge_ms = wed.elapsed_ms();
+        }
+    });
+
+    // Merge per light, in light order; split hull triangles into far (front faces, z-tested)
+    // and near (back faces, no depth test: the camera may be inside).
+    Stopwatch merge;
+    std::vector<uint8_t> near_flags;
+    for (size_t l = 0; l < lights.size(); ++l) {
+        LightShadowRange range;
+        range.light = lights[l];
+        range.wedge_first = uint32_t(frame_.wedges.size());
+        int caps = 0;
+        range.volume_first = uint32_t(frame_.volume_vertices.size());
+        for (size_t c = 0; c < active.size(); ++c) {
+            const PairWork& w = *pairs_[l * active.size() + c];
+            frame_.volume_vertices.insert(frame_.volume_vertices.end(), w.volume.begin(),
+                                          w.volume.end());
+            timings_.silhouette_ms += w.silhouette_ms;
+            timings_.wedge_ms += w.wedge_ms;
+            range.silhouette_edges += uint32_t(w.edges.size());
+            range.stats += w.out.stats;
+            caps += w.eye_caps;
+            frame_.wedges.insert(frame_.wedges.end(), w.out.gpu_wedges.begin(),
+                                 w.out.gpu_wedges.end());
+            for (const Wedge& wd : w.out.wedges)
+                if (wd.kind == WedgeKind::Edge)
+                    frame_.silhouette_lines.insert(frame_.silhouette_lines.end(), {wd.a, wd.b});
+        }
+        range.wedge_count = uint32_t(frame_.wedges.size()) - range.wedge_first;
+        range.volume_count = uint32_t(frame_.volume_vertices.size()) - range.volume_first;
+        const GpuWedge* lw = frame_.wedges.data() + range.wedge_first;
+        near_flags.assign(range.wedge_count, 0);
+        for (uint32_t i = 0; i < range.wedge_count; ++i)
+            near_flags[i] = near_eye(lw[i], eye, near_radius);
+        // The clear value: the camera's hard shadow-volume count (li_eval.hpp); each pixel adds
+        // its wedges' quad crossings and corrections.
+        range.eye_li = li::li_clear_value(caps);
+        // Far hulls first, then near ones; vertex wedge indices become global.
+        for (int pass = 0; pass < 2; ++pass) {
+            uint32_t first = uint32_t(frame_.vertices.size());
+            uint32_t base = range.wedge_first;
+            for (size_t c = 0; c < active.size(); ++c) {
+                const PairWork& w = *pairs_[l * active.size() + c];
+                // Hulls come indexed; the LI pass draws them as plain triangles with global
+                // wedge indices (vertices are shared only within one wedge's hull).
+                const auto& hv = w.out.hull_vertices;
+                const auto& hi = w.out.hull_indices;
+                for (size_t t = 0; t + 2 < hi.size(); t += 3) {
+                    uint32_t wedge = hv[hi[t]].wedge;
+                    uint32_t local = base + wedge - range.wedge_first; // index in this light
+                    if (near_flags[local] != pass) continue;
+                    for (int k = 0; k < 3; ++k) {
+                        GpuWedgeVertex g = hv[hi[t + size_t(k)]];
+                        g.wedge = base + wedge;
+                        frame_.vertices.push_back(g);
+                    }
+                }
+                base += uint32_t(w.out.gpu_wedges.size());
+            }
+            uint32_t count = uint32_t(frame_.vertices.size()) - first;
+            (pass == 0 ? range.far_first : range.near_first) = first;
+            (pass == 0 ? range.far_count : range.near_count) = count;
+        }
+        timings_.silhouette_edges += range.silhouette_edges;
+        timings_.wedges += range.wedge_count;
+        frame_.lights.push_back(range);
+    }
+    timings_.merge_ms = merge.elapsed_ms();
+    timings_.wall_ms = wall.elapsed_ms();
+}
+
+float ShadowSystem::visibility(size_t light, glm::vec3 p) const {
+    if (light >= frame_.lights.size()) return 1.0f;
+    const LightShadowRange& r = frame_.lights[light];
+    glm::vec3 start = query_start(r.light, p);
+    int caps = 0;
+    for (const auto& [e, c] : casters_) {
+        if (!c->valid || c->positions.empty()) continue;
+        // Facing from this frame's planes (cheap to recompute for the triangles the segment
+        // can reach: only when the segment meets the caster's bounds).
+        if (!segment_hits_box(start, p, c->bounds)) continue;
+        std::vector<uint8_t> lit;
+        compute_facing(c->planes, r.light.centre, lit);
+        caps += count_caps(c->adjacency, c->positions, lit, c->bounds, start, p);
+    }
+    return li::light_visibility(frame_.wedges.data() + r.wedge_first, r.wedge_count, start, p, caps,
+                                settings_.falloff);
+}
+
+} // namespace penumbra::shadow

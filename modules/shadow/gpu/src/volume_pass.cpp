@@ -1,0 +1,106 @@
+#include "penumbra/shadow/volume_pass.hpp"
+
+#include "penumbra/core/log.hpp"
+#include "penumbra/gpu/gl.hpp"
+
+#include <fmt/format.h>
+
+namespace penumbra::shadow {
+
+render::VisibilityMode VolumeLiPass::mode() const {
+    return system_.settings().li_mode == LiMode::Mix ? render::VisibilityMode::Mix
+                                                     : render::VisibilityMode::PerLight;
+}
+
+void VolumeLiPass::execute(render::FrameContext& ctx) {
+    if (failed_) return;
+    if (!volume_program_.valid()) {
+        auto v = ctx.shaders.load("shadow_volume", {"shadow/volume.vert", "shadow/volume.frag"});
+        auto c = ctx.shaders.load("li_constant", {"fullscreen.vert", "shadow/constant.frag"});
+        if (!v || !c) {
+            log::error("shadow", "{}", (!v ? v.error() : c.error()).message);
+            failed_ = true;
+            return;
+        }
+        volume_program_ = *v;
+        constant_program_ = *c;
+        empty_vao_ = gpu::VertexArray::create();
+    }
+    const FrameShadows& f = system_.frame();
+    const ShadowSettings& st = system_.settings();
+    bool new_store = false;
+    if (!f.volume_vertices.empty()) {
+        new_store = vertices_.ensure_capacity(f.volume_vertices.size() * sizeof(glm::vec4));
+        vertices_.update(0, std::span<const glm::vec4>(f.volume_vertices));
+    }
+    if (!vao_ || new_store) {
+        vao_ = gpu::VertexArray::create();
+        vao_.attribute(0, 0, 4, GL_FLOAT);
+        if (vertices_) vao_.vertex_buffer(0, vertices_, 0, sizeof(glm::vec4));
+    }
+    size_t n = f.lights.size();
+    bool per_light = st.li_mode != LiMode::Mix;
+    bool mix = st.li_mode != LiMode::PerLight;
+    const gpu::Program& vp = ctx.shaders.get(volume_program_);
+    const gpu::Program& cp = ctx.shaders.get(constant_program_);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    if (mix && n > 0) ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(0.0f));
+    for (size_t k = 0; k < n; ++k) {
+        const LightShadowRange& r = f.lights[k];
+        ctx.timer.begin(fmt::format("sv_light{}", k));
+        gpu::Framebuffer& fbo = ctx.li_fbos[per_light ? k : size_t(render::kMixLayer)];
+        fbo.bind_and_viewport();
+        glClearNamedFramebufferiv(fbo.id(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
+        // Count: stencil only, z-fail, no culling (both faces in one draw).
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_ALWAYS, 0, 0xFF);
+        glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+        glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+        // The far cap lies at infinity, exactly on the far clip plane of the infinite
+        // projection: depth clamp keeps it (Everitt & Kilgard).
+        glEnable(GL_DEPTH_CLAMP);
+        if (r.volume_count) {
+            vp.use();
+            vao_.bind();
+            glDrawArrays(GL_TRIANGLES, GLint(r.volume_first), GLsizei(r.volume_count));
+        }
+        glDisable(GL_DEPTH_CLAMP);
+        // Resolve: lit where the count is 0.
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDisable(GL_DEPTH_TEST);
+        glStencilFunc(GL_EQUAL, 0, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        cp.use();
+        empty_vao_.bind();
+        if (per_light) {
+            fbo.clear_color(0, glm::vec4(0.0f));
+            cp.set("u_value", 255.0f);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+        if (mix) {
+            gpu::Framebuffer& mfbo = ctx.li_fbos[render::kMixLayer];
+            if (per_light) {
+                // The count lives in the per-light FBO's stencil (shared depth-stencil texture),
+                // so the mix FBO sees the same stencil values.
+                mfbo.bind_and_viewport();
+            }
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE);
+            cp.set("u_value", 255.0f / float(n)); // §7: 255/n per light
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glDisable(GL_BLEND);
+        }
+        glDisable(GL_STENCIL_TEST);
+        ctx.timer.end();
+    }
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+}
+
+} // namespace penumbra::shadow

@@ -1,0 +1,140 @@
+#include "penumbra/shadow/wedge_pass.hpp"
+
+#include "penumbra/core/clock.hpp"
+#include "penumbra/core/log.hpp"
+#include "penumbra/gpu/gl.hpp"
+
+#include <fmt/format.h>
+
+namespace penumbra::shadow {
+
+render::VisibilityMode WedgeLiPass::mode() const {
+    if (!system_.settings().enabled) return render::VisibilityMode::None;
+    return system_.settings().li_mode == LiMode::Mix ? render::VisibilityMode::Mix
+                                                     : render::VisibilityMode::PerLight;
+}
+
+Status WedgeLiPass::ensure_program(gpu::ShaderLibrary& shaders) {
+    if (program_.valid()) return {};
+    auto p = shaders.load("wedge_li", {"shadow/wedge.vert", "shadow/wedge_li.frag"});
+    if (!p) return p.error();
+    program_ = *p;
+    return {};
+}
+
+void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale) {
+    const gpu::Program& prog = ctx.shaders.get(program_);
+    prog.set("u_scale", scale);
+    if (r.far_count) {
+        // Front faces against the pre-pass depth (reversed-Z: GREATER is nearer).
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glDrawArrays(GL_TRIANGLES, GLint(r.far_first), GLsizei(r.far_count));
+    }
+    if (r.near_count) {
+        // Back faces, no depth test: one fragment per pixel whose ray leaves the hull.
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        glDrawArrays(GL_TRIANGLES, GLint(r.near_first), GLsizei(r.near_count));
+    }
+}
+
+void WedgeLiPass::execute(render::FrameContext& ctx) {
+    const FrameShadows& f = system_.frame();
+    const ShadowSettings& st = system_.settings();
+    if (!st.enabled) return;
+    if (program_failed_) return;
+    if (auto s = ensure_program(ctx.shaders); !s) {
+        log::error("shadow", "{}", s.error().message);
+        program_failed_ = true;
+        return;
+    }
+
+    Stopwatch upload;
+    if (!f.wedges.empty()) {
+        wedges_.ensure_capacity(f.wedges.size() * sizeof(GpuWedge));
+        wedges_.update(0, std::span<const GpuWedge>(f.wedges));
+    }
+    bool new_store = false;
+    if (!f.vertices.empty()) {
+        new_store = vertices_.ensure_capacity(f.vertices.size() * sizeof(GpuWedgeVertex));
+        vertices_.update(0, std::span<const GpuWedgeVertex>(f.vertices));
+    }
+    if (!vao_ || new_store) {
+        vao_ = gpu::VertexArray::create();
+        vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
+        vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
+        if (vertices_) vao_.vertex_buffer(0, vertices_, 0, sizeof(GpuWedgeVertex));
+    }
+    upload_ms_ = upload.elapsed_ms();
+
+    // The fragment shader reads the scene depth while the same depth buffer depth-tests the
+    // wedges: sample a copy, not the attachment (no feedback loop). A depth blit, since
+    // glCopyImageSubData of depth-stencil images is not dependable on every driver.
+    if (!depth_copy_ || depth_copy_.width() != ctx.depth.width() ||
+        depth_copy_.height() != ctx.depth.height()) {
+        depth_copy_ = gpu::Texture::create_2d(ctx.depth.internal_format(), ctx.depth.width(),
+                                              ctx.depth.height());
+        depth_copy_.set_filter(GL_NEAREST, GL_NEAREST);
+        // A depth-stencil texture samples its depth only when asked to.
+        glTextureParameteri(depth_copy_.id(), GL_DEPTH_STENCIL_TEXTURE_MODE, GL_DEPTH_COMPONENT);
+        copy_fbo_ = gpu::Framebuffer::create();
+        copy_fbo_.attach_depth(depth_copy_);
+    }
+    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, ctx.depth.width(),
+                           ctx.depth.height(), 0, 0, ctx.depth.width(), ctx.depth.height(),
+                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+
+    const gpu::Program& prog = ctx.shaders.get(program_);
+    prog.use();
+    prog.set("u_falloff", st.falloff);
+    prog.set("u_round", st.round_li);
+    if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
+    depth_copy_.bind(2);
+    vao_.bind();
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    // Hull faces at infinity lie on the far clip plane, and faces between the eye and the near
+    // plane would be clipped: depth clamp keeps both (the shader clips the segment exactly).
+    glEnable(GL_DEPTH_CLAMP);
+
+    size_t n = f.lights.size();
+    bool per_light = st.li_mode != LiMode::Mix;
+    bool mix = st.li_mode != LiMode::PerLight;
+    if (per_light) {
+        for (size_t k = 0; k < n; ++k) {
+            const LightShadowRange& r = f.lights[k];
+            ctx.timer.begin(fmt::format("li_light{}", k));
+            ctx.li_fbos[k].bind_and_viewport();
+            ctx.li_fbos[k].clear_color(0, glm::vec4(255.0f * r.eye_li));
+            draw_light(ctx, r, 255.0f);
+            ctx.timer.end();
+        }
+    }
+    if (mix && n > 0) {
+        ctx.timer.begin("li_mix");
+        gpu::Framebuffer& fbo = ctx.li_fbos[render::kMixLayer];
+        fbo.bind_and_viewport();
+        float clear = 0.0f;
+        for (const auto& r : f.lights)
+            clear += r.eye_li;
+        fbo.clear_color(0, glm::vec4(255.0f * clear / float(n)));
+        for (const auto& r : f.lights)
+            draw_light(ctx, r, 255.0f / float(n)); // §7: 255/n
+        ctx.timer.end();
+    }
+    glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_TRUE);
+}
+
+} // namespace penumbra::shadow

@@ -1,0 +1,196 @@
+// Penumbra wedges [§4.1] of closed silhouette loops for one spherical light, their GPU packing
+// and their bounding polyhedra for rasterization.
+//
+// Per silhouette edge A -> B (loop direction, see silhouette.hpp) and light (centre c, radius r):
+//   n      the shadow-volume quad's normal, normalize(cross(A - c, B - A)), out of the volume
+//   front  the plane through the edge and f = c - r*n (outer boundary, s = 1)
+//   back   the plane through the edge and b = c + r*n (inner boundary, s = 0)
+//   sides  at each loop vertex v, the plane shared by the two wedges that meet there, through
+//          the intersection line of their front planes and that of their back planes (Fig. 5);
+//          it is stored once and negated for the second wedge, so both test the same plane
+//   dirs   the side direction: the two quad normals' average projected into the side plane and
+//          normalised, shared by both wedges (C0 continuity of Eq. 3)
+// Radius 0 gives front = back = the quad plane (back is front negated, bit for bit), so the
+// wedges are exactly the hard shadow volume's quads.
+//
+// Policies (README.md has the reasoning):
+//  - Side-plane fallback. When the two front planes (or the two back planes) are (nearly)
+//    parallel, their intersection line is undefined; typical for collinear edges and always for
+//    radius 0. The side plane then contains whichever line is defined and otherwise the light
+//    ray through v and the bisector of the two edges as seen from the light (the plane that
+//    delimits the hard shadow-volume quads). If a computed side plane would leave an edge's far
+//    endpoint outside its own wedge (possible only at near-hairpin turns), the bisector plane is
+//    used instead. Fallbacks are counted.
+//  - Crossed side planes (Fig. 6). Far from the edge, or for a large light, a wedge's left and
+//    right planes may cross inside its front/back sector. The wedge is then exactly the
+//    intersection of its four half-spaces: the front (or back) quadrilateral becomes the
+//    triangle up to the crossing point and the crossing line becomes an edge of the polyhedron
+//    (the right-hand wedge of Fig. 6). The planes, and so the LI evaluation, are unchanged.
+//  - Acute corners (Fig. 7). At a convex silhouette vertex (a left turn seen from the light)
+//    that turns by at least corner_min_turn_deg, floor(turn / corner_step_deg) extra wedges
+//    (at most max_corner_wedges) with zero-length edges at the vertex are inserted, their quad
+//    normals rotating evenly from one edge's to the next: the Haines cone, sampled. Reflex
+//    corners get none (their umbra boundary is the sharp one). Never for radius 0. A corner
+//    wedge whose cone comes out empty (the fan folded over: a large light, a coarse step) is
+//    dropped and its neighbours are joined directly, so the fan never leaves a gap.
+//  - Edges (nearly) parallel to the light direction (§8): an edge within
+//    parallel_threshold_deg of the light ray through it is removed and its two neighbours are
+//    joined at the removed edge's endpoint nearer the light (both endpoints lie on almost the
+//    same light ray, so the hard shadow moves by less than the threshold angle). Exactly
+//    degenerate edges (zero length or exactly along the ray) are always removed. A loop left
+//    with fewer than 3 vertices encloses no area seen from the light and is dropped.
+#pragma once
+
+#include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/gpu_wedge.hpp"
+#include "penumbra/shadow/limits.hpp"
+#include "penumbra/shadow/silhouette.hpp"
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace penumbra::shadow {
+
+struct ShadowLight {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f; // sphere radius in scene units; 0 = point light (hard shadows)
+};
+
+struct WedgeOptions {
+    // Extra wedges around acute convex silhouette vertices (Fig. 7).
+    bool corner_wedges = true;
+    float corner_step_deg = 20.0f;     // one extra wedge per this much turning
+    float corner_min_turn_deg = 40.0f; // vertices turning less get none
+    uint32_t max_corner_wedges = 8;    // per vertex (clamped to kMaxCornerWedgesPerVertex)
+    bool reflex_corner_wedges = false; // also at reflex vertices (rounds the umbra's corners)
+    // Remove edges (nearly) parallel to the light direction and join their neighbours (§8).
+    bool remove_parallel_edges = true;
+    float parallel_threshold_deg = 0.5f;
+    // Build each wedge's bounding polyhedron as triangles for the LI pass.
+    bool build_hulls = true;
+    // Wedges beyond this many are dropped (and counted); clamped to kMaxWedgesPerLight.
+    size_t max_wedges = limits::kMaxWedgesPerLight;
+};
+
+// The CPU form of a wedge. Planes are (n, d), n unit and pointing out of the wedge.
+struct Wedge {
+    glm::vec3 a{0.0f}, b{0.0f};  // edge endpoints (equal for a corner wedge)
+    glm::vec3 edge_dir{0.0f};    // unit A -> B (a corner wedge's virtual edge direction)
+    glm::vec3 quad_normal{0.0f}; // n, out of the shadow volume
+    glm::vec4 front{0.0f}, back{0.0f}, left{0.0f}, right{0.0f};
+    glm::vec4 quad{0.0f}; // the hard shadow-volume quad's plane (through c and the edge, n)
+    glm::vec4 edge{0.0f}; // through the edge, square to the quad, normal towards the light
+    glm::vec4 cut_left = kNoCut, cut_right = kNoCut; // inner cuts next to corner fans
+    glm::vec3 left_dir{0.0f}, right_dir{0.0f};
+    WedgeKind kind = WedgeKind::Edge;
+    uint32_t loop = 0;           // loop index within this light's output
+    bool crossed_front = false;  // Fig. 6: the side planes cross on the front plane
+    bool crossed_back = false;   // ... on the back plane
+    bool left_fallback = false;  // the left side plane used the fallback construction
+    bool right_fallback = false; // ... the right one
+};
+
+struct WedgeStats {
+    uint32_t loops = 0;            // loops that produced wedges
+    uint32_t loops_dropped = 0;    // loops reduced below 3 vertices
+    uint32_t edges_in = 0;         // silhouette edges received
+    uint32_t parallel_removed = 0; // edges removed as parallel to the light (§8)
+    uint32_t edge_wedges = 0;
+    uint32_t corner_wedges = 0;   // extra wedges at acute vertices (Fig. 7)
+    uint32_t corners_dropped = 0; // corner wedges with an empty cone (a folded fan), removed
+    uint32_t crossed = 0;         // wedges whose side planes cross (Fig. 6)
+    uint32_t side_fallbacks = 0;  // side planes that needed the fallback construction
+    uint32_t dropped_non_finite = 0;
+    uint32_t dropped_over_budget = 0;
+    uint32_t hull_failures = 0; // wedges left without a hull (degenerate geometry)
+    uint32_t hull_triangles = 0;
+    WedgeStats& operator+=(const WedgeStats& o);
+};
+
+// A wedge's bounding polyhedron: the exact intersection of its four half-spaces (every case of
+// Fig. 6), vertices homogeneous (w = 0 at infinity), triangles counter-clockwise seen from
+// outside, each tagged with the face (plane) it lies on.
+struct WedgeHull {
+    glm::vec4 vertices[limits::kMaxHullVertices];
+    uint32_t vertex_count = 0;
+    uint8_t triangles[limits::kMaxHullTriangles][3];
+    WedgeFace faces[limits::kMaxHullTriangles];
+    uint32_t triangle_count = 0;
+    bool crossed_front = false, crossed_back = false;
+};
+
+// Computes the hull of a wedge from its (float) planes. False when the wedge is too degenerate
+// to bound (for example an edge wedge whose endpoint lies outside its own side plane).
+bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
+
+GpuWedge pack_gpu_wedge(const Wedge& wedge);
+
+// Everything one light produces, kept between frames so vectors keep their storage.
+struct WedgeOutput {
+    std::vector<Wedge> wedges;
+    std::vector<GpuWedge> gpu_wedges;          // same order as wedges
+    std::vector<GpuWedgeVertex> hull_vertices; // the hulls' vertices, grouped by wedge
+    std::vector<uint32_t> hull_indices;        // 3 per hull triangle, into hull_vertices
+    std::vector<uint8_t> hull_faces;           // WedgeFace per hull triangle
+    WedgeStats stats;
+    uint32_t loop_count = 0;
+    void clear() {
+        wedges.clear();
+        gpu_wedges.clear();
+        hull_vertices.clear();
+        hull_indices.clear();
+        hull_faces.clear();
+        stats = {};
+        loop_count = 0;
+    }
+};
+
+namespace detail {
+// One wedge of a loop before its side planes are known (double precision).
+struct WedgeElement {
+    glm::dvec3 a, b, e, n; // endpoints, unit edge direction, quad normal
+    glm::dvec4 front, back;
+    WedgeKind kind;
+};
+// The side plane shared by two consecutive elements, and its side direction.
+struct WedgeJoint {
+    glm::dvec4 plane; // the first element's right plane (its edge on the negative side)
+    glm::dvec3 dir;
+    bool fallback;       // not steered by the front/back lines (radius 0, hairpins, degenerate)
+    bool same_side;      // the outline folds back: the second element is on the negative side too
+    glm::dvec4 bisector; // the radial bisector plane of the two edges (inner cuts use it)
+    bool hairpin;        // a fold: the plane is square to the arriving edge
+};
+} // namespace detail
+
+// Per-light working memory of the wedge builder, kept between frames.
+struct WedgeScratch {
+    struct Cuts {
+        glm::dvec4 left{0.0}, right{0.0};
+        bool has_left = false, has_right = false;
+    };
+    std::vector<Cuts> cuts;
+    std::vector<glm::dvec3> points, joined;
+    std::vector<uint8_t> removed;
+    std::vector<double> turn;
+    std::vector<detail::WedgeElement> elements;
+    std::vector<detail::WedgeJoint> joints;
+    std::vector<glm::vec3> loop_points;
+};
+
+// Appends the wedges of one closed loop given by its vertex positions (edge i runs from
+// points[i] to points[(i + 1) % size]) to `out`. Lower-level entry point, used by tests to build
+// wedges of arbitrary outlines.
+void build_loop_wedges(std::span<const glm::vec3> points, const ShadowLight& light,
+                       const WedgeOptions& options, WedgeScratch& scratch, WedgeOutput& out);
+
+// Appends the wedges of every loop of one caster to `out`.
+void build_wedges(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
+                  const SilhouetteLoops& loops, const ShadowLight& light,
+                  const WedgeOptions& options, WedgeScratch& scratch, WedgeOutput& out);
+
+} // namespace penumbra::shadow

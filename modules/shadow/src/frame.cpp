@@ -1,0 +1,77 @@
+// The per-frame pipeline on the job system.
+#include "penumbra/shadow/frame.hpp"
+
+#include "penumbra/core/check.hpp"
+#include "penumbra/core/clock.hpp"
+
+namespace penumbra::shadow {
+
+void run_light_shadow_job(const LightShadowJob& job) {
+    PENUMBRA_CHECK(job.options && job.scratch && job.output, "incomplete light shadow job");
+    PENUMBRA_CHECK(job.planes.size() == job.casters.size(), "one plane set per caster");
+    LightShadow& out = *job.output;
+    const ShadowOptions& opt = *job.options;
+    out.light = job.light;
+    out.casters.resize(job.casters.size());
+    out.wedges.clear();
+    out.timings = {};
+    out.silhouette_edges = 0;
+
+    for (size_t c = 0; c < job.casters.size(); ++c) {
+        const ShadowCaster& caster = job.casters[c];
+        PENUMBRA_CHECK(caster.adjacency != nullptr, "caster without adjacency");
+        const MeshAdjacency& adj = *caster.adjacency;
+        CasterShadow& cs = out.casters[c];
+
+        Stopwatch sw;
+        compute_facing(job.planes[c], job.light.centre, cs.lit);
+        cs.silhouette.clear();
+        if (opt.reference_silhouettes)
+            cs.silhouette =
+                find_silhouette_edges_reference(adj, caster.positions, job.light.centre);
+        else
+            find_silhouette_edges(adj, cs.lit, cs.silhouette);
+        chain_loops(adj, caster.positions, job.light.centre, cs.silhouette, job.scratch->loops,
+                    cs.loops);
+        out.silhouette_edges += uint32_t(cs.silhouette.size());
+        out.timings.silhouette_ms += sw.elapsed_ms();
+
+        sw.restart();
+        cs.first_wedge = uint32_t(out.wedges.wedges.size());
+        build_wedges(adj, caster.positions, cs.loops, job.light, opt.wedges, job.scratch->wedges,
+                     out.wedges);
+        cs.wedge_count = uint32_t(out.wedges.wedges.size()) - cs.first_wedge;
+        out.timings.wedge_ms += sw.elapsed_ms();
+    }
+}
+
+void build_shadow_frame(JobSystem& jobs, std::span<const ShadowCaster> casters,
+                        std::span<const ShadowLight> lights, const ShadowOptions& options,
+                        ShadowFrame& frame) {
+    Stopwatch sw;
+    frame.planes.resize(casters.size());
+    jobs.parallel_for(casters.size(), 1, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            PENUMBRA_CHECK(casters[i].adjacency != nullptr, "caster without adjacency");
+            compute_triangle_planes(*casters[i].adjacency, casters[i].positions, frame.planes[i]);
+        }
+    });
+    frame.planes_ms = sw.elapsed_ms();
+
+    frame.scratch.resize(lights.size());
+    frame.lights.resize(lights.size());
+    jobs.parallel_for(lights.size(), 1, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            LightShadowJob job;
+            job.casters = casters;
+            job.planes = frame.planes;
+            job.light = lights[i];
+            job.options = &options;
+            job.scratch = &frame.scratch[i];
+            job.output = &frame.lights[i];
+            run_light_shadow_job(job);
+        }
+    });
+}
+
+} // namespace penumbra::shadow

@@ -1,0 +1,206 @@
+// Shadow CPU pipeline benchmark: a 100k-triangle closed caster, deformed every frame as skinning
+// would, one light on one thread, stage by stage, fast vs reference; then the multi-light frame
+// on the job system. Two casters (benchmark argument): 0 = a torus knot (long, thin, twisted:
+// ~2.5k silhouette edges), 1 = a noisy sphere (~350). Target: silhouettes + wedges <= 1 ms per
+// light here.
+#include "meshes.hpp"
+
+#include "penumbra/core/jobs.hpp"
+#include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/frame.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+using namespace penumbra;
+using namespace penumbra::shadow;
+using namespace penumbra::shadow::test;
+
+namespace {
+
+struct Fixture {
+    TestMesh mesh;
+    MeshAdjacency adjacency;
+    std::vector<std::vector<glm::vec3>> frames; // pre-deformed positions, cycled
+    ShadowLight light{{0.5f, 0.7f, 9.0f}, 0.6f};
+    explicit Fixture(int kind) {
+        // Both 100,000 triangles.
+        mesh = kind == 0 ? torus_knot(1.0f, 0.35f, 2, 3, 500, 100)
+                         : noisy_sphere(glm::vec3(0), 2.0f, 250, 201, 0.15f, 3);
+        auto adj = build_adjacency(mesh.positions, mesh.indices);
+        if (!adj) {
+            std::fprintf(stderr, "%s\n", adj.error().message.c_str());
+            std::abort();
+        }
+        adjacency = std::move(*adj);
+        frames.resize(8);
+        for (size_t i = 0; i < frames.size(); ++i)
+            deform(mesh.positions, frames[i], 0.3f * float(i), 0.02f);
+    }
+    std::span<const glm::vec3> frame(size_t i) const { return frames[i % frames.size()]; }
+};
+
+const Fixture& fixture(int kind) {
+    static Fixture knot(0), sphere(1);
+    return kind == 0 ? knot : sphere;
+}
+
+void counters(benchmark::State& state, const LightShadow& out, const Fixture& f) {
+    state.counters["sil_edges"] = double(out.silhouette_edges);
+    state.counters["loops"] = double(out.wedges.loop_count);
+    state.counters["wedges"] = double(out.wedges.wedges.size());
+    state.counters["corner_wedges"] = double(out.wedges.stats.corner_wedges);
+    state.counters["hull_tris"] = double(out.wedges.stats.hull_triangles);
+    state.counters["triangles"] = double(f.adjacency.triangle_count);
+}
+
+void BM_TrianglePlanes(benchmark::State& state) {
+    const Fixture& f = fixture(int(state.range(0)));
+    TrianglePlanes planes;
+    size_t i = 0;
+    for (auto _ : state) {
+        compute_triangle_planes(f.adjacency, f.frame(i++), planes);
+        benchmark::DoNotOptimize(planes.d.data());
+    }
+}
+BENCHMARK(BM_TrianglePlanes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Facing + silhouette edges + loops for one light (planes precomputed, as they are shared).
+void silhouette(benchmark::State& state, bool reference) {
+    const Fixture& f = fixture(int(state.range(0)));
+    std::vector<TrianglePlanes> planes(f.frames.size());
+    for (size_t k = 0; k < planes.size(); ++k)
+        compute_triangle_planes(f.adjacency, f.frames[k], planes[k]);
+    std::vector<uint8_t> lit;
+    std::vector<SilhouetteEdge> edges;
+    LoopScratch scratch;
+    SilhouetteLoops loops;
+    size_t i = 0;
+    for (auto _ : state) {
+        size_t k = i++ % f.frames.size();
+        edges.clear();
+        if (reference) {
+            edges = find_silhouette_edges_reference(f.adjacency, f.frames[k], f.light.centre);
+        } else {
+            compute_facing(planes[k], f.light.centre, lit);
+            find_silhouette_edges(f.adjacency, lit, edges);
+        }
+        chain_loops(f.adjacency, f.frames[k], f.light.centre, edges, scratch, loops);
+        benchmark::DoNotOptimize(loops.vertices.data());
+    }
+    state.counters["sil_edges"] = double(edges.size());
+    state.counters["loops"] = double(loops.loops.size());
+}
+void BM_Silhouette_Fast(benchmark::State& s) {
+    silhouette(s, false);
+}
+void BM_Silhouette_Reference(benchmark::State& s) {
+    silhouette(s, true);
+}
+BENCHMARK(BM_Silhouette_Fast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Silhouette_Reference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Wedges, packing and hulls for one light from precomputed loops.
+void wedges(benchmark::State& state, bool hulls) {
+    const Fixture& f = fixture(int(state.range(0)));
+    struct Loops {
+        SilhouetteLoops loops;
+    };
+    std::vector<Loops> per_frame(f.frames.size());
+    LoopScratch ls;
+    for (size_t k = 0; k < f.frames.size(); ++k) {
+        TrianglePlanes planes;
+        compute_triangle_planes(f.adjacency, f.frames[k], planes);
+        std::vector<uint8_t> lit;
+        std::vector<SilhouetteEdge> edges;
+        compute_facing(planes, f.light.centre, lit);
+        find_silhouette_edges(f.adjacency, lit, edges);
+        chain_loops(f.adjacency, f.frames[k], f.light.centre, edges, ls, per_frame[k].loops);
+    }
+    WedgeOptions opt;
+    opt.build_hulls = hulls;
+    WedgeScratch scratch;
+    WedgeOutput out;
+    size_t i = 0;
+    for (auto _ : state) {
+        size_t k = i++ % f.frames.size();
+        out.clear();
+        build_wedges(f.adjacency, f.frames[k], per_frame[k].loops, f.light, opt, scratch, out);
+        benchmark::DoNotOptimize(out.gpu_wedges.data());
+    }
+    state.counters["wedges"] = double(out.wedges.size());
+    state.counters["corner_wedges"] = double(out.stats.corner_wedges);
+    state.counters["hull_tris"] = double(out.stats.hull_triangles);
+}
+void BM_Wedges(benchmark::State& s) {
+    wedges(s, true);
+}
+void BM_Wedges_NoHulls(benchmark::State& s) {
+    wedges(s, false);
+}
+BENCHMARK(BM_Wedges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Wedges_NoHulls)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Everything one light costs on one thread: planes + facing + silhouette + loops + wedges.
+void light_total(benchmark::State& state, bool reference) {
+    const Fixture& f = fixture(int(state.range(0)));
+    ShadowOptions opt;
+    opt.reference_silhouettes = reference;
+    JobSystem inline_jobs(0);
+    ShadowFrame frame;
+    ShadowCaster caster{&f.adjacency, {}};
+    size_t i = 0;
+    for (auto _ : state) {
+        caster.positions = f.frame(i++);
+        build_shadow_frame(inline_jobs, {&caster, 1}, {&f.light, 1}, opt, frame);
+        benchmark::DoNotOptimize(frame.lights[0].wedges.gpu_wedges.data());
+    }
+    counters(state, frame.lights[0], f);
+    state.counters["silhouette_ms"] = frame.lights[0].timings.silhouette_ms;
+    state.counters["wedge_ms"] = frame.lights[0].timings.wedge_ms;
+    state.counters["planes_ms"] = frame.planes_ms;
+}
+void BM_Light_Total_Fast(benchmark::State& s) {
+    light_total(s, false);
+}
+void BM_Light_Total_Reference(benchmark::State& s) {
+    light_total(s, true);
+}
+BENCHMARK(BM_Light_Total_Fast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Light_Total_Reference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Several lights in parallel on the job system (args: caster, lights, worker threads).
+void BM_Frame_MultiLight(benchmark::State& state) {
+    const Fixture& f = fixture(int(state.range(0)));
+    const int lights = int(state.range(1));
+    JobSystem jobs(int(state.range(2)));
+    std::vector<ShadowLight> ls;
+    for (int l = 0; l < lights; ++l)
+        ls.push_back({glm::vec3(6.0f * std::cos(l * 1.7f), 6.0f * std::sin(l * 1.7f), 7.0f), 0.5f});
+    ShadowOptions opt;
+    ShadowFrame frame;
+    ShadowCaster caster{&f.adjacency, {}};
+    size_t i = 0;
+    for (auto _ : state) {
+        caster.positions = f.frame(i++);
+        build_shadow_frame(jobs, {&caster, 1}, ls, opt, frame);
+        benchmark::DoNotOptimize(frame.lights[0].wedges.gpu_wedges.data());
+    }
+    size_t wedges = 0;
+    for (const LightShadow& l : frame.lights)
+        wedges += l.wedges.wedges.size();
+    state.counters["wedges_total"] = double(wedges);
+    state.counters["threads"] = double(jobs.concurrency());
+}
+BENCHMARK(BM_Frame_MultiLight)
+    ->Args({0, 4, 0})
+    ->Args({0, 4, 1})
+    ->Args({1, 4, 0})
+    ->Args({1, 4, 1})
+    ->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

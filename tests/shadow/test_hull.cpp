@@ -1,0 +1,256 @@
+// Bounding polyhedra of wedges (the triangles the LI pass rasterizes): faces on their planes,
+// closed, wound counter-clockwise seen from outside, and covering the wedge: a segment from a
+// point outside to a point inside crosses exactly one front-facing triangle.
+#include "helpers.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <map>
+
+namespace penumbra::shadow::test {
+namespace {
+
+using glm::dvec3;
+using glm::dvec4;
+
+struct HullCase {
+    std::vector<Wedge> wedges;
+    std::vector<GpuWedge> gpu;
+};
+
+// Wedges of every kind: meshes under small and large lights (crossed back planes), corner
+// wedges at acute vertices, radius 0.
+HullCase hull_cases() {
+    HullCase hc;
+    std::vector<std::unique_ptr<Caster>> cs;
+    cs.push_back(std::make_unique<Caster>(uv_sphere(glm::vec3(0), 1.0f, 16, 8)));
+    cs.push_back(std::make_unique<Caster>(torus(glm::vec3(0), 1.0f, 0.35f, 24, 10)));
+    cs.push_back(std::make_unique<Caster>(humanoid_blob(glm::vec3(0, 0, -1), 2.0f)));
+    cs.push_back(std::make_unique<Caster>(box(glm::vec3(-1), glm::vec3(1))));
+    std::vector<ShadowLight> ls = {{{0.5f, 1.0f, 6.0f}, 0.0f},
+                                   {{3.0f, -2.0f, 5.0f}, 0.3f},
+                                   {{-1.0f, 0.5f, 4.0f}, 1.5f},
+                                   {{2.0f, 2.0f, 3.5f}, 4.0f}};
+    for (const auto& c : cs)
+        for (const ShadowLight& l : ls) {
+            LightRun run;
+            run.run({c.get()}, l);
+            EXPECT_EQ(run.out.wedges.stats.hull_failures, 0u);
+            hc.wedges.insert(hc.wedges.end(), run.out.wedges.wedges.begin(),
+                             run.out.wedges.wedges.end());
+            hc.gpu.insert(hc.gpu.end(), run.gpu().begin(), run.gpu().end());
+        }
+    for (float r : {0.3f, 2.0f}) { // acute triangles: corner wedges
+        WedgeScratch s;
+        WedgeOutput out;
+        build_loop_wedges(std::vector<glm::vec3>{{0, 0, 0}, {3, -0.5f, 0.2f}, {3, 0.5f, -0.1f}},
+                          ShadowLight{{0.5f, 0.2f, 6.0f}, r}, WedgeOptions{}, s, out);
+        EXPECT_EQ(out.stats.hull_failures, 0u);
+        EXPECT_GT(out.stats.corner_wedges, 0u);
+        hc.wedges.insert(hc.wedges.end(), out.wedges.begin(), out.wedges.end());
+        hc.gpu.insert(hc.gpu.end(), out.gpu_wedges.begin(), out.gpu_wedges.end());
+    }
+    return hc;
+}
+
+dvec4 plane_of(const Wedge& w, WedgeFace f) {
+    switch (f) {
+    case WedgeFace::Front:
+        return dvec4(w.front);
+    case WedgeFace::Back:
+        return dvec4(w.back);
+    case WedgeFace::Left:
+        return dvec4(w.left);
+    case WedgeFace::Right:
+        return dvec4(w.right);
+    default:
+        return dvec4(0, 0, 0, -1); // the plane at infinity: finite points inside
+    }
+}
+
+// Homogeneous point in a plane: finite points by their distance, directions by n . d.
+double on_plane(const dvec4& p, const glm::vec4& x) {
+    return glm::dot(dvec3(p), dvec3(x)) + p.w * double(x.w);
+}
+
+// A finite stand-in for each vertex (directions pushed far out from the wedge's edge).
+dvec3 proxy(const Wedge& w, const glm::vec4& v) {
+    return v.w != 0.0f ? dvec3(v) / double(v.w) : dvec3(w.a) + 1e4 * dvec3(v);
+}
+
+// Segment e -> p against the homogeneous triangle (x0, x1, x2): solve
+// e + t (p - e) = l0 x0 + l1 x1 + l2 x2 with l0 w0 + l1 w1 + l2 w2 = 1.
+bool segment_hits(const glm::vec4 x[3], const dvec3& e, const dvec3& p) {
+    double m[4][5];
+    dvec3 d = p - e;
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 3; ++c)
+            m[r][c] = x[c][r];
+        m[r][3] = r < 3 ? -d[r] : 0.0;
+        m[r][4] = r < 3 ? e[r] : 1.0;
+    }
+    for (int c = 0; c < 4; ++c) { // Gaussian elimination, partial pivoting
+        int piv = c;
+        for (int r = c + 1; r < 4; ++r)
+            if (std::abs(m[r][c]) > std::abs(m[piv][c])) piv = r;
+        if (std::abs(m[piv][c]) < 1e-14) return false;
+        for (int k = 0; k < 5; ++k)
+            std::swap(m[c][k], m[piv][k]);
+        for (int r = 0; r < 4; ++r) {
+            if (r == c) continue;
+            double f = m[r][c] / m[c][c];
+            for (int k = c; k < 5; ++k)
+                m[r][k] -= f * m[c][k];
+        }
+    }
+    double sol[4];
+    for (int c = 0; c < 4; ++c)
+        sol[c] = m[c][4] / m[c][c];
+    return sol[0] >= 0 && sol[1] >= 0 && sol[2] >= 0 && sol[3] > 0 && sol[3] < 1;
+}
+
+TEST(ShadowHull, FacesLieOnTheirPlanesAndVerticesInsideTheWedge) {
+    HullCase hc = hull_cases();
+    ASSERT_GT(hc.wedges.size(), 500u);
+    size_t crossed = 0, corners = 0;
+    for (const Wedge& w : hc.wedges) {
+        WedgeHull h;
+        ASSERT_TRUE(build_wedge_hull(w, h));
+        crossed += h.crossed_front || h.crossed_back;
+        corners += w.kind == WedgeKind::Corner;
+        const double scale = 1.0 + glm::length(dvec3(w.a));
+        for (uint32_t i = 0; i < h.vertex_count; ++i) {
+            const glm::vec4& v = h.vertices[i];
+            const double tol = v.w != 0.0f ? 1e-4 * scale : 1e-5;
+            for (WedgeFace f :
+                 {WedgeFace::Front, WedgeFace::Back, WedgeFace::Left, WedgeFace::Right})
+                EXPECT_LE(on_plane(plane_of(w, f), v), tol); // inside (or on) every plane
+        }
+        for (uint32_t t = 0; t < h.triangle_count; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec4& v = h.vertices[h.triangles[t][k]];
+                if (h.faces[t] == WedgeFace::Far) {
+                    EXPECT_EQ(v.w, 0.0f);
+                } else {
+                    const double tol = v.w != 0.0f ? 1e-4 * scale : 1e-5;
+                    EXPECT_NEAR(on_plane(plane_of(w, h.faces[t]), v), 0.0, tol);
+                }
+            }
+    }
+    EXPECT_GT(crossed, 50u);
+    EXPECT_GT(corners, 10u);
+}
+
+TEST(ShadowHull, HullsAreClosedAndWoundOutwards) {
+    HullCase hc = hull_cases();
+    for (const Wedge& w : hc.wedges) {
+        WedgeHull h;
+        ASSERT_TRUE(build_wedge_hull(w, h));
+        std::map<std::pair<int, int>, int> directed;
+        for (uint32_t t = 0; t < h.triangle_count; ++t)
+            for (int k = 0; k < 3; ++k)
+                ++directed[{h.triangles[t][k], h.triangles[t][(k + 1) % 3]}];
+        // Closed: every directed edge is matched by as many reversed ones (a radius-0 hull is
+        // the flat quad, both sides, whose two fans share their diagonal).
+        for (const auto& [e, n] : directed) {
+            if (w.front != -w.back) {
+                EXPECT_EQ(n, 1);
+            }
+            auto rev = directed.find({e.second, e.first});
+            EXPECT_TRUE(rev != directed.end() && rev->second == n) << "open hull edge";
+        }
+        for (uint32_t t = 0; t < h.triangle_count; ++t) {
+            dvec3 p[3];
+            for (int k = 0; k < 3; ++k)
+                p[k] = proxy(w, h.vertices[h.triangles[t][k]]);
+            dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+            if (h.faces[t] == WedgeFace::Far) {
+                // Outward at infinity: away from the edge.
+                EXPECT_GT(glm::dot(n, (p[0] + p[1] + p[2]) / 3.0 - dvec3(w.a)), 0.0);
+            } else {
+                EXPECT_GT(glm::dot(n, dvec3(plane_of(w, h.faces[t]))), 0.0)
+                    << "face " << int(h.faces[t]) << " wound inwards";
+            }
+        }
+    }
+}
+
+TEST(ShadowHull, SegmentsIntoTheWedgeCrossExactlyOneFrontFacingTriangle) {
+    HullCase hc = hull_cases();
+    Rng rng(8);
+    size_t checked = 0;
+    for (size_t i = 0; i < hc.wedges.size(); i += 3) {
+        const Wedge& w = hc.wedges[i];
+        const GpuWedge& g = hc.gpu[i];
+        WedgeHull h;
+        ASSERT_TRUE(build_wedge_hull(w, h));
+        if (w.front == -w.back) continue; // radius 0: no interior
+        for (int s = 0; s < 12; ++s) {
+            // A random interior point: a convex combination of the finite vertices plus a
+            // positive combination of the directions at infinity.
+            dvec3 finite(0.0), infinite(0.0);
+            double weight = 0.0;
+            for (uint32_t v = 0; v < h.vertex_count; ++v) {
+                double f = 0.05 + rng.uniform();
+                if (h.vertices[v].w != 0.0f) {
+                    finite += f * dvec3(h.vertices[v]);
+                    weight += f;
+                } else {
+                    infinite += 3.0 * f * dvec3(h.vertices[v]);
+                }
+            }
+            glm::vec3 p(finite / weight + infinite);
+            glm::vec3 e = p + rng.in_box(glm::vec3(-6), glm::vec3(6));
+            if (!li::wedge_contains(g, p) || li::wedge_contains(g, e)) continue;
+            int hits = 0;
+            for (uint32_t t = 0; t < h.triangle_count; ++t) {
+                if (h.faces[t] == WedgeFace::Far) continue; // never front-facing from a finite eye
+                if (li::plane_distance(glm::vec4(plane_of(w, h.faces[t])), e) <= 0.0f) continue;
+                glm::vec4 x[3] = {h.vertices[h.triangles[t][0]], h.vertices[h.triangles[t][1]],
+                                  h.vertices[h.triangles[t][2]]};
+                hits += segment_hits(x, dvec3(e), dvec3(p));
+            }
+            EXPECT_EQ(hits, 1) << "wedge " << i << (w.kind == WedgeKind::Corner ? " (corner)" : "")
+                               << (h.crossed_back ? " (crossed back)" : "");
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 2000u);
+}
+
+TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
+    Caster c(uv_sphere(glm::vec3(0), 1.0f, 16, 8));
+    LightRun run;
+    run.run({&c}, ShadowLight{{1.0f, 2.0f, 5.0f}, 0.5f});
+    const WedgeOutput& out = run.out.wedges;
+    ASSERT_EQ(out.hull_indices.size() % 3, 0u);
+    EXPECT_EQ(out.hull_indices.size(), 3u * out.stats.hull_triangles);
+    EXPECT_EQ(out.hull_faces.size(), out.stats.hull_triangles);
+    EXPECT_LE(out.hull_vertices.size(), out.wedges.size() * limits::kMaxHullVertices);
+    std::vector<uint32_t> per_wedge(out.wedges.size(), 0);
+    for (size_t t = 0; t < out.hull_faces.size(); ++t) {
+        ASSERT_LE(out.hull_faces[t], uint8_t(WedgeFace::Far));
+        uint32_t wedge = out.hull_vertices[out.hull_indices[3 * t]].wedge;
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_LT(out.hull_indices[3 * t + k], out.hull_vertices.size());
+            EXPECT_EQ(out.hull_vertices[out.hull_indices[3 * t + k]].wedge,
+                      wedge); // one wedge per triangle
+        }
+        ASSERT_LT(wedge, out.wedges.size());
+        ++per_wedge[wedge];
+        // The triangle is the one build_wedge_hull gives for that wedge.
+    }
+    for (uint32_t n : per_wedge)
+        EXPECT_GE(n, 4u); // every wedge has a hull
+    // Switched off: no triangles, same wedges.
+    LightRun off;
+    off.options.wedges.build_hulls = false;
+    off.run({&c}, ShadowLight{{1.0f, 2.0f, 5.0f}, 0.5f});
+    EXPECT_TRUE(off.out.wedges.hull_indices.empty());
+    EXPECT_TRUE(off.out.wedges.hull_vertices.empty());
+    EXPECT_EQ(off.out.wedges.wedges.size(), out.wedges.size());
+}
+
+} // namespace
+} // namespace penumbra::shadow::test
