@@ -18,8 +18,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 using namespace penumbra;
 namespace fs = std::filesystem;
@@ -116,6 +118,13 @@ int run(const flythrough::Options& opt) {
     if (opt.debug_wedges) (*renderer)->add_overlay(&debug_view);
     if (opt.debug_li) (*renderer)->set_debug_view(render::DebugView::LiBuffer);
 
+    // Per-frame figures of the measured frames, summarised (medians) at the end.
+    std::map<std::string, std::vector<double>> samples;
+    auto median = [](std::vector<double> v) {
+        if (v.empty()) return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
     int total = opt.warmup + opt.frames;
     for (int f = 0; f < total; ++f) {
         bool alive = (*app)->frame([&](const app::FrameInfo&) {
@@ -130,10 +139,30 @@ int run(const flythrough::Options& opt) {
             if (shadowed) shadows.update(reg, (*app)->jobs(), view.position, near_radius);
             (*renderer)->render(reg, view);
             if (opt.window) (*renderer)->present(size.x, size.y);
+            if (f < opt.warmup) return;
+            const auto& t = shadows.timings();
+            samples["cpu.skinning_ms"].push_back(skinning.stats().ms);
+            samples["cpu.silhouettes_ms"].push_back(t.silhouette_ms);
+            samples["cpu.wedges_ms"].push_back(t.wedge_ms);
+            samples["cpu.shadow_wall_ms"].push_back(t.wall_ms);
+            samples["cpu.upload_ms"].push_back((*renderer)->stats().upload_ms +
+                                               wedge_pass.upload_ms());
+            samples["count.silhouette_edges"].push_back(t.silhouette_edges);
+            samples["count.wedges"].push_back(t.wedges);
+            samples["count.triangles"].push_back(double((*renderer)->stats().triangles));
+            for (const auto& p : (*renderer)->timer().latest())
+                samples["gpu." + p.name + "_ms (" + p.source + ")"].push_back(p.ms);
         });
         if (!alive) break;
     }
     glFinish();
+    if (!opt.quiet) {
+        std::printf("%s, %dx%d, method %s, %d frames, renderer: %s\n", opt.scene.string().c_str(),
+                    opt.width, opt.height, opt.method.c_str(), opt.frames,
+                    (*app)->context().renderer_string().c_str());
+        for (const auto& [name, v] : samples)
+            std::printf("  %-40s median %10.3f\n", name.c_str(), median(v));
+    }
     if (!opt.dump_li.empty()) {
         size_t lights = (*renderer)->lights().size();
         if (auto s = dump_li(opt.dump_li, **renderer, lights); !s) {
@@ -196,6 +225,7 @@ int main(int argc, char** argv) {
     cli.add_flag("--window", opt.window, "open a window instead of rendering headless");
     cli.add_flag("--falloff", opt.falloff, "use s' = 3s^2 - 2s^3");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");
+    cli.add_flag("--verbose", opt.verbose, "log debug messages too");
     cli.add_flag("--debug-wedges", opt.debug_wedges, "draw wedge hulls and silhouette edges");
     cli.add_flag("--debug-li", opt.debug_li, "show the LI buffer instead of the shaded image");
     try {
@@ -204,5 +234,6 @@ int main(int argc, char** argv) {
         return cli.exit(e);
     }
     if (opt.quiet) log::set_level(log::Level::Warn);
+    if (opt.verbose) log::set_level(log::Level::Debug);
     return run(opt);
 }

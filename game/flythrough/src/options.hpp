@@ -29,6 +29,7 @@ struct Options {
     bool profile_finish = true; // glFinish-bracketed pass timing (llvmpipe)
     bool falloff = false;       // s' = 3s^2 - 2s^3
     bool quiet = false;
+    bool verbose = false;
     bool debug_wedges = false; // wedge hull wireframes and silhouettes over the image
     bool debug_li = false;     // show the LI buffer instead of the shaded image
 };

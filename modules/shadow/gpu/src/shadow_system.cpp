@@ -188,9 +188,11 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             if (adj) {
                 c.adjacency = std::move(*adj);
                 const auto& st = c.adjacency.stats;
-                if (st.open_edges || st.non_manifold_edges)
-                    log::debug("shadow", "caster has {} open and {} non-manifold edges",
-                               st.open_edges, st.non_manifold_edges);
+                log::debug("shadow",
+                           "caster: {} vertices welded to {}, {} triangles, {} edges ({} open, "
+                           "{} non-manifold)",
+                           st.input_vertices, st.welded_vertices, st.triangles, st.edges,
+                           st.open_edges, st.non_manifold_edges);
             } else {
                 log::warn("shadow", "caster skipped: {}", adj.error().message);
             }
