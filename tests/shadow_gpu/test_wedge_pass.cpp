@@ -240,3 +240,24 @@ TEST_F(HardShadowTest, CameraInsideTheUmbraRadiusZeroStillEqualsStencil) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(ShadowSystem, RepeatedFramesGiveTheSameWedges) {
+    // Per-pair buffers live across frames: nothing may accumulate from one frame to the next.
+    ecs::Registry reg;
+    scene::instantiate(reg, test::make_test_scene({0.3f, 2, true}));
+    shadow::ShadowSystem shadows;
+    JobSystem jobs(1);
+    shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+    auto first = shadows.timings();
+    auto wedges = shadows.frame().wedges.size();
+    ASSERT_GT(first.silhouette_edges, 0u);
+    for (int i = 0; i < 3; ++i)
+        shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+    EXPECT_EQ(shadows.timings().silhouette_edges, first.silhouette_edges);
+    EXPECT_EQ(shadows.timings().wedges, first.wedges);
+    EXPECT_EQ(shadows.frame().wedges.size(), wedges);
+}
+
+} // namespace

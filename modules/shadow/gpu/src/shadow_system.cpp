@@ -240,6 +240,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             const Caster& c = *w.caster;
             Stopwatch sil;
             compute_facing(c.planes, light.centre, w.lit);
+            w.edges.clear(); // find_silhouette_edges appends; the pair's buffer lives on
             find_silhouette_edges(c.adjacency, w.lit, w.edges);
             chain_loops(c.adjacency, c.positions, light.centre, w.edges, w.loop_scratch, w.loops);
             w.silhouette_ms = sil.elapsed_ms();
