@@ -1,5 +1,5 @@
 # Shadow module, CPU half: adjacency, silhouettes, penumbra wedges, the LI evaluation model and
-# brute-force references. No GL in here (the GPU LI pass lives with the renderer).
+# brute-force references. No GL in here (the GPU LI pass is gpu/, built by modules/CMakeLists).
 penumbra_library(shadow
   SOURCES src/adjacency.cpp src/silhouette.cpp src/wedge.cpp src/frame.cpp src/visibility.cpp
           src/reference.cpp

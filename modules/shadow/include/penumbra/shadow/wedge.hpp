@@ -1,38 +1,43 @@
 // Penumbra wedges [§4.1] of closed silhouette loops for one spherical light, their GPU packing
-// and their bounding polyhedra for rasterization.
+// and their bounding polyhedra for rasterization. README.md gives the reasoning and the numbers.
 //
 // Per silhouette edge A -> B (loop direction, see silhouette.hpp) and light (centre c, radius r):
 //   n      the shadow-volume quad's normal, normalize(cross(A - c, B - A)), out of the volume
 //   front  the plane through the edge and f = c - r*n (outer boundary, s = 1)
 //   back   the plane through the edge and b = c + r*n (inner boundary, s = 0)
-//   sides  at each loop vertex v, the plane shared by the two wedges that meet there, through
-//          the intersection line of their front planes and that of their back planes (Fig. 5);
-//          it is stored once and negated for the second wedge, so both test the same plane
+//   sides  at each loop vertex v, one plane shared by the two wedges that meet there, stored
+//          once and used negated (or, at a fold, as is) by the second wedge, so both test the
+//          very same plane. It contains the light ray through v (radial), steered towards the
+//          paper's construction through the front planes' and back planes' intersection lines
+//          (Fig. 5): the plane through the ray and the direction from the back line to the front
+//          line. Radial planes keep a wedge's two side planes from crossing inside it and let
+//          the hard/soft split of li_eval.hpp agree on both sides of every seam.
 //   dirs   the side direction: the two quad normals' average projected into the side plane and
 //          normalised, shared by both wedges (C0 continuity of Eq. 3)
 // Radius 0 gives front = back = the quad plane (back is front negated, bit for bit), so the
 // wedges are exactly the hard shadow volume's quads.
 //
-// Policies (README.md has the reasoning):
-//  - Side-plane fallback. When the two front planes (or the two back planes) are (nearly)
-//    parallel, their intersection line is undefined; typical for collinear edges and always for
-//    radius 0. The side plane then contains whichever line is defined and otherwise the light
-//    ray through v and the bisector of the two edges as seen from the light (the plane that
-//    delimits the hard shadow-volume quads). If a computed side plane would leave an edge's far
-//    endpoint outside its own wedge (possible only at near-hairpin turns), the bisector plane is
-//    used instead. Fallbacks are counted.
-//  - Crossed side planes (Fig. 6). Far from the edge, or for a large light, a wedge's left and
-//    right planes may cross inside its front/back sector. The wedge is then exactly the
-//    intersection of its four half-spaces: the front (or back) quadrilateral becomes the
-//    triangle up to the crossing point and the crossing line becomes an edge of the polyhedron
-//    (the right-hand wedge of Fig. 6). The planes, and so the LI evaluation, are unchanged.
+// Policies:
+//  - Side-plane fallback: the bisector of the two edges seen from the light (radial), when the
+//    front or back planes are (nearly) parallel (collinear edges; always for radius 0), inside
+//    corner fans (steering could reorder the fan), or when steering would meet an edge much more
+//    obliquely than the bisector. Counted in WedgeStats::side_fallbacks.
+//  - Folds: seen from the light, a joint turning by more than 150 degrees (a Z-shaped zig-zag, a
+//    thin spike) gets a side plane square to the arriving edge with both wedges on its same side.
+//  - Crossed side planes (Fig. 6). Where a wedge's side planes still cross inside its sector
+//    (the umbra of a convex occluder closes when the light is larger than it), the wedge is
+//    exactly the intersection of its four half-spaces: the back (or front) quadrilateral becomes
+//    the triangle up to the crossing point and the crossing line an edge of the polyhedron (the
+//    right-hand wedge of Fig. 6). The planes, and so the LI evaluation, are unchanged.
 //  - Acute corners (Fig. 7). At a convex silhouette vertex (a left turn seen from the light)
-//    that turns by at least corner_min_turn_deg, floor(turn / corner_step_deg) extra wedges
-//    (at most max_corner_wedges) with zero-length edges at the vertex are inserted, their quad
-//    normals rotating evenly from one edge's to the next: the Haines cone, sampled. Reflex
-//    corners get none (their umbra boundary is the sharp one). Never for radius 0. A corner
-//    wedge whose cone comes out empty (the fan folded over: a large light, a coarse step) is
-//    dropped and its neighbours are joined directly, so the fan never leaves a gap.
+//    turning by at least corner_min_turn_deg and less than the fold threshold,
+//    floor(turn / corner_step_deg) extra wedges (at most max_corner_wedges) with zero-length
+//    edges at the vertex are inserted, their quad normals rotating evenly from one edge's to the
+//    next around the light ray: the Haines cone, sampled. A corner wedge whose cone comes out
+//    empty (the fan folded over: a large light, a coarse step) is dropped and its neighbours are
+//    joined directly. The fan covers the outer side; the two edge wedges' inner halves get the
+//    edges' bisector as cut planes so they do not overlap opposite it. Reflex corners get none
+//    unless reflex_corner_wedges. Never for radius 0.
 //  - Edges (nearly) parallel to the light direction (§8): an edge within
 //    parallel_threshold_deg of the light ray through it is removed and its two neighbours are
 //    joined at the removed edge's endpoint nearer the light (both endpoints lie on almost the
