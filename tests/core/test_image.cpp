@@ -9,7 +9,8 @@ using namespace penumbra;
 
 TEST(Image, Png8RoundTrip) {
     Image8 img(5, 3, 4);
-    for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = uint8_t(i * 7);
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+        img.pixels[i] = uint8_t(i * 7);
     auto path = test::scratch_dir() / "a.png";
     ASSERT_TRUE(write_png(path, img));
     auto back = read_png(path, 4);

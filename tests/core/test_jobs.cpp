@@ -15,9 +15,11 @@ TEST_P(JobsTest, ParallelForVisitsEveryIndexOnce) {
     JobSystem jobs(GetParam());
     std::vector<std::atomic<int>> hits(10007);
     jobs.parallel_for(hits.size(), 16, [&](size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) hits[i].fetch_add(1);
+        for (size_t i = b; i < e; ++i)
+            hits[i].fetch_add(1);
     });
-    for (auto& h : hits) ASSERT_EQ(h.load(), 1);
+    for (auto& h : hits)
+        ASSERT_EQ(h.load(), 1);
 }
 
 TEST_P(JobsTest, NestedParallelForDoesNotDeadlock) {

@@ -64,10 +64,10 @@ namespace fs = std::filesystem;
         (void)write_png(r.actual_path, actual);
         (void)write_png(r.diff_path, diff);
         return ::testing::AssertionFailure()
-               << golden.filename() << ": " << r.differing_fraction * 100 << "% of pixels differ by > "
-               << tol.per_channel << " (allowed " << tol.max_differing * 100
-               << "%), max diff " << r.max_channel_diff << "; actual " << r.actual_path
-               << ", diff " << r.diff_path;
+               << golden.filename() << ": " << r.differing_fraction * 100
+               << "% of pixels differ by > " << tol.per_channel << " (allowed "
+               << tol.max_differing * 100 << "%), max diff " << r.max_channel_diff << "; actual "
+               << r.actual_path << ", diff " << r.diff_path;
     }
     return ::testing::AssertionSuccess();
 }

@@ -15,8 +15,8 @@
 namespace penumbra::test {
 
 struct GoldenTolerance {
-    int per_channel = 8;            // a pixel differs when any channel differs by more than this
-    double max_differing = 0.005;   // fraction of pixels allowed to differ
+    int per_channel = 8;          // a pixel differs when any channel differs by more than this
+    double max_differing = 0.005; // fraction of pixels allowed to differ
 };
 
 struct GoldenResult {
@@ -28,7 +28,6 @@ struct GoldenResult {
 // Compares `actual` with golden `golden_path` (absolute, or relative to the source tree).
 ::testing::AssertionResult matches_golden(const Image8& actual,
                                           const std::filesystem::path& golden_path,
-                                          GoldenTolerance tol = {},
-                                          GoldenResult* result = nullptr);
+                                          GoldenTolerance tol = {}, GoldenResult* result = nullptr);
 
 } // namespace penumbra::test

@@ -23,7 +23,7 @@ std::filesystem::path scratch_dir();
 
 #define PENUMBRA_REQUIRE_SHARED()                                                                  \
     do {                                                                                           \
-        if (!::penumbra::test::shared_available())                                              \
-            GTEST_SKIP() << "../shared/assets not found at "                                       \
-                         << ::penumbra::test::shared_dir() << "; skipping";                     \
+        if (!::penumbra::test::shared_available())                                                 \
+            GTEST_SKIP() << "../shared/assets not found at " << ::penumbra::test::shared_dir()     \
+                         << "; skipping";                                                          \
     } while (0)

@@ -10,6 +10,7 @@
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
     penumbra::set_contract_handler(&penumbra::throw_on_contract_violation);
-    if (!std::getenv("PENUMBRA_TEST_VERBOSE")) penumbra::log::set_level(penumbra::log::Level::Error);
+    if (!std::getenv("PENUMBRA_TEST_VERBOSE"))
+        penumbra::log::set_level(penumbra::log::Level::Error);
     return RUN_ALL_TESTS();
 }

@@ -48,7 +48,8 @@ void FrameArena::reset() {
 
 size_t FrameArena::bytes_reserved() const {
     size_t total = 0;
-    for (const auto& b : blocks_) total += b.size;
+    for (const auto& b : blocks_)
+        total += b.size;
     return total;
 }
 

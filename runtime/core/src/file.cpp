@@ -36,7 +36,9 @@ Result<Container> read_all(const fs::path& path) {
 
 } // namespace
 
-Result<std::string> read_text(const fs::path& path) { return read_all<std::string>(path); }
+Result<std::string> read_text(const fs::path& path) {
+    return read_all<std::string>(path);
+}
 
 Result<std::vector<uint8_t>> read_binary(const fs::path& path) {
     return read_all<std::vector<uint8_t>>(path);

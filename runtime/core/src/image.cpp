@@ -15,10 +15,14 @@ namespace {
 
 int png_format(int channels) {
     switch (channels) {
-    case 1: return PNG_FORMAT_GRAY;
-    case 3: return PNG_FORMAT_RGB;
-    case 4: return PNG_FORMAT_RGBA;
-    default: return -1;
+    case 1:
+        return PNG_FORMAT_GRAY;
+    case 3:
+        return PNG_FORMAT_RGB;
+    case 4:
+        return PNG_FORMAT_RGBA;
+    default:
+        return -1;
     }
 }
 
@@ -41,15 +45,15 @@ Status write_png(const std::filesystem::path& path, const Image8& img) {
     png.height = png_uint_32(img.height);
     png.format = png_uint_32(fmt);
     if (!png_image_write_to_file(&png, path.c_str(), 0, img.pixels.data(), 0, nullptr))
-        return Error::make(Errc::IoError, "{}: cannot write PNG ({})", path.string(),
-                           png.message);
+        return Error::make(Errc::IoError, "{}: cannot write PNG ({})", path.string(), png.message);
     return {};
 }
 
 Status write_png16(const std::filesystem::path& path, const Image16& img) {
     if (img.channels != 1 || img.width <= 0 || img.height <= 0 ||
         img.pixels.size() != size_t(img.width) * img.height)
-        return Error::make(Errc::InvalidArgument, "{}: 16-bit PNG must be 1 channel", path.string());
+        return Error::make(Errc::InvalidArgument, "{}: 16-bit PNG must be 1 channel",
+                           path.string());
     std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
     if (!f) return Error::make(Errc::IoError, "{}: cannot open for writing", path.string());
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);

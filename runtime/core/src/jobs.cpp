@@ -17,7 +17,8 @@ struct JobSystem::Batch {
 JobSystem::JobSystem(int workers) {
     if (workers < 0) workers = std::max(0, int(std::thread::hardware_concurrency()) - 1);
     threads_.reserve(size_t(workers));
-    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { worker_loop(); });
+    for (int i = 0; i < workers; ++i)
+        threads_.emplace_back([this] { worker_loop(); });
 }
 
 JobSystem::~JobSystem() {
@@ -26,7 +27,8 @@ JobSystem::~JobSystem() {
         stopping_ = true;
     }
     cv_.notify_all();
-    for (auto& t : threads_) t.join();
+    for (auto& t : threads_)
+        t.join();
 }
 
 void JobSystem::worker_loop() {
@@ -89,7 +91,8 @@ void JobSystem::parallel_for(size_t count, size_t grain,
     };
     {
         std::lock_guard lock(mutex_);
-        for (size_t c = 1; c < chunks; ++c) queue_.emplace_back([run_chunk, c] { run_chunk(c); });
+        for (size_t c = 1; c < chunks; ++c)
+            queue_.emplace_back([run_chunk, c] { run_chunk(c); });
     }
     cv_.notify_all();
     run_chunk(0);
@@ -98,7 +101,8 @@ void JobSystem::parallel_for(size_t count, size_t grain,
 
 void JobSystem::run_all(const std::vector<std::function<void()>>& tasks) {
     parallel_for(tasks.size(), 1, [&tasks](size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) tasks[i]();
+        for (size_t i = b; i < e; ++i)
+            tasks[i]();
     });
 }
 

@@ -25,18 +25,28 @@ State& state() {
 
 std::string_view level_name(Level l) {
     switch (l) {
-    case Level::Trace: return "trace";
-    case Level::Debug: return "debug";
-    case Level::Info: return "info";
-    case Level::Warn: return "warn";
-    case Level::Error: return "error";
-    case Level::Off: return "off";
+    case Level::Trace:
+        return "trace";
+    case Level::Debug:
+        return "debug";
+    case Level::Info:
+        return "info";
+    case Level::Warn:
+        return "warn";
+    case Level::Error:
+        return "error";
+    case Level::Off:
+        return "off";
     }
     return "?";
 }
 
-void set_level(Level l) { state().level.store(l); }
-Level level() { return state().level.load(std::memory_order_relaxed); }
+void set_level(Level l) {
+    state().level.store(l);
+}
+Level level() {
+    return state().level.load(std::memory_order_relaxed);
+}
 
 int add_sink(Sink sink) {
     auto& s = state();
@@ -52,7 +62,9 @@ void remove_sink(int id) {
     std::erase_if(s.sinks, [id](const auto& p) { return p.first == id; });
 }
 
-void set_stderr_enabled(bool enabled) { state().stderr_enabled.store(enabled); }
+void set_stderr_enabled(bool enabled) {
+    state().stderr_enabled.store(enabled);
+}
 
 void write(Level l, std::string_view channel, std::string message) {
     auto& s = state();
@@ -63,7 +75,8 @@ void write(Level l, std::string_view channel, std::string message) {
         std::fprintf(stderr, "[%s] %s: %s\n", level_name(l).data(), record.channel.c_str(),
                      record.message.c_str());
     }
-    for (auto& [id, sink] : s.sinks) sink(record);
+    for (auto& [id, sink] : s.sinks)
+        sink(record);
 }
 
 Capture::Capture(bool silence_stderr) {
@@ -97,7 +110,8 @@ bool Capture::contains(std::string_view needle, Level at_least) const {
 size_t Capture::count(Level at_least) const {
     std::lock_guard lock(mutex_);
     size_t n = 0;
-    for (const auto& r : records_) n += r.level >= at_least;
+    for (const auto& r : records_)
+        n += r.level >= at_least;
     return n;
 }
 

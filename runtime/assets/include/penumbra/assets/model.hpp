@@ -29,11 +29,11 @@ struct Node {
     std::string name;
     int parent = -1;
     std::vector<int> children;
-    Transform local;        // a node given as a matrix is decomposed into TRS at import
+    Transform local; // a node given as a matrix is decomposed into TRS at import
     int mesh = -1;
     int skin = -1;
     int camera = -1;
-    int light = -1;          // index into Model::lights (KHR_lights_punctual)
+    int light = -1;                   // index into Model::lights (KHR_lights_punctual)
     std::vector<float> morph_weights; // default weights (node's, else the mesh's)
 };
 
@@ -46,13 +46,13 @@ struct MorphTarget {
 // warning). Attribute arrays are either empty or have vertex_count() entries.
 struct Primitive {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;   // generated (area-weighted) when the file has none
-    std::vector<glm::vec2> uvs;       // TEXCOORD_0
+    std::vector<glm::vec3> normals; // generated (area-weighted) when the file has none
+    std::vector<glm::vec2> uvs;     // TEXCOORD_0
     // Skinning: up to 8 influences as two sets of 4 (JOINTS_0/WEIGHTS_0, JOINTS_1/WEIGHTS_1).
     // Weights are floats, normalised so the influences of a vertex sum to 1.
     std::vector<glm::u16vec4> joints[2];
     std::vector<glm::vec4> weights[2];
-    std::vector<uint32_t> indices;    // always present (generated 0..n-1 for non-indexed)
+    std::vector<uint32_t> indices; // always present (generated 0..n-1 for non-indexed)
     std::vector<MorphTarget> morph_targets;
     int material = -1;
 
@@ -83,7 +83,7 @@ struct Material {
     float metallic = 1.0f;
     float roughness = 1.0f;
     glm::vec3 emissive{0.0f};
-    int base_color_texture = -1;        // index into Model::textures
+    int base_color_texture = -1; // index into Model::textures
     int metallic_roughness_texture = -1;
     bool double_sided = false;
 };
@@ -91,9 +91,9 @@ struct Material {
 struct Camera {
     std::string name;
     bool perspective = true;
-    float yfov = 0.8f;   // radians, vertical; the aspect ratio comes from the image (DESIGN)
+    float yfov = 0.8f; // radians, vertical; the aspect ratio comes from the image (DESIGN)
     float znear = 0.05f;
-    float zfar = 0.0f;   // 0 = infinite
+    float zfar = 0.0f;              // 0 = infinite
     float xmag = 1.0f, ymag = 1.0f; // orthographic
 };
 
@@ -118,7 +118,7 @@ enum class ChannelPath { Translation, Rotation, Scale, Weights };
 
 struct AnimationSampler {
     Interpolation interpolation = Interpolation::Linear;
-    std::vector<float> times;  // strictly increasing seconds
+    std::vector<float> times; // strictly increasing seconds
     // Flattened keyframe values: `components` floats per element (3 for T/S, 4 for rotation as
     // x,y,z,w, morph target count for weights). CUBICSPLINE stores (in-tangent, value,
     // out-tangent) per key, as the file does.

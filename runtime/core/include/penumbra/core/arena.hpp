@@ -28,7 +28,8 @@ public:
     std::span<T> alloc(size_t n) {
         static_assert(std::is_trivially_destructible_v<T>, "arena memory is never destroyed");
         T* p = static_cast<T*>(allocate_bytes(n * sizeof(T), alignof(T)));
-        for (size_t i = 0; i < n; ++i) new (p + i) T();
+        for (size_t i = 0; i < n; ++i)
+            new (p + i) T();
         return {p, n};
     }
 

@@ -8,8 +8,7 @@ namespace penumbra {
 using SteadyClock = std::chrono::steady_clock;
 
 inline double now_ms() {
-    return std::chrono::duration<double, std::milli>(SteadyClock::now().time_since_epoch())
-        .count();
+    return std::chrono::duration<double, std::milli>(SteadyClock::now().time_since_epoch()).count();
 }
 
 // Measures elapsed wall time from construction or the last restart().

@@ -27,7 +27,9 @@ using Sink = std::function<void(const Record&)>;
 // Records below this level are dropped before formatting.
 void set_level(Level level);
 Level level();
-inline bool enabled(Level l) { return l >= level(); }
+inline bool enabled(Level l) {
+    return l >= level();
+}
 
 // Sinks receive every record that passes the level; returns an id for remove_sink.
 int add_sink(Sink sink);
