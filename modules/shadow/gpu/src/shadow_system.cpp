@@ -9,6 +9,7 @@
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/li_eval.hpp"
+#include "penumbra/shadow/visibility.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -42,24 +43,6 @@ struct ShadowSystem::PairWork {
 
 namespace {
 
-// Does the segment a→b cross triangle (p0, p1, p2)? (Möller–Trumbore, both windings.)
-bool segment_hits_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
-    glm::vec3 d = b - a;
-    glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
-    glm::vec3 h = glm::cross(d, e2);
-    float det = glm::dot(e1, h);
-    if (std::abs(det) < 1e-20f) return false;
-    float inv = 1.0f / det;
-    glm::vec3 s = a - p0;
-    float u = glm::dot(s, h) * inv;
-    if (u < 0.0f || u > 1.0f) return false;
-    glm::vec3 q = glm::cross(s, e1);
-    float v = glm::dot(d, q) * inv;
-    if (v < 0.0f || u + v > 1.0f) return false;
-    float t = glm::dot(e2, q) * inv;
-    return t > 0.0f && t < 1.0f;
-}
-
 bool segment_hits_box(glm::vec3 a, glm::vec3 b, const scene::Aabb& box) {
     if (box.empty()) return false;
     glm::vec3 d = b - a;
@@ -79,18 +62,13 @@ bool segment_hits_box(glm::vec3 a, glm::vec3 b, const scene::Aabb& box) {
 }
 
 // Light-facing triangles of one caster that the segment a→b crosses: each is a crossing of the
-// shadow volume's cap, where LI drops by one without a wedge (li_eval.hpp).
+// shadow volume's cap, where LI drops by one without a wedge (li_eval.hpp). The shadow module's
+// cap_crossings does the counting; the bounds test skips casters the segment cannot reach.
 int count_caps(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
                const std::vector<uint8_t>& lit, const scene::Aabb& bounds, glm::vec3 a,
                glm::vec3 b) {
     if (!segment_hits_box(a, b, bounds)) return 0;
-    int caps = 0;
-    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
-        if (!lit[t]) continue;
-        const uint32_t* tri = &adj.triangles[size_t(t) * 3];
-        caps += segment_hits_triangle(a, b, pos[tri[0]], pos[tri[1]], pos[tri[2]]);
-    }
-    return caps;
+    return cap_crossings(ShadowCaster{&adj, pos}, lit, a, b);
 }
 
 // Closed shadow volume of the light-facing triangles [§3]: near cap (the lit triangles), far cap
@@ -263,7 +241,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
     // Merge per light, in light order; split hull triangles into far (front faces, z-tested)
     // and near (back faces, no depth test: the camera may be inside).
     Stopwatch merge;
-    std::vector<uint8_t> near_flags;
+    std::vector<uint8_t>& near_flags = near_flags_;
     for (size_t l = 0; l < lights.size(); ++l) {
         LightShadowRange range;
         range.light = lights[l];

@@ -97,6 +97,7 @@ private:
     ShadowSettings settings_;
     FrameShadows frame_;
     ShadowTimings timings_;
+    std::vector<uint8_t> near_flags_; // per-frame scratch, kept so a steady frame allocates nothing
 };
 
 } // namespace penumbra::shadow
