@@ -11,4 +11,8 @@ penumbra_library(animation
     src/skinning_reference.cpp
     src/skinning_input.cpp
     src/skinning_fast.cpp
+    src/skinning_fast_sse2.cpp
+    src/skinning_fast_avx2.cpp
   DEPS penumbra::core penumbra::assets glm::glm)
+# The AVX2 + FMA kernel; skin_fast calls it only after checking the CPU (__builtin_cpu_supports).
+set_source_files_properties(src/skinning_fast_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

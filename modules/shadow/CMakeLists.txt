@@ -2,5 +2,6 @@
 # brute-force references. No GL in here (the GPU LI pass is gpu/, built by modules/CMakeLists).
 penumbra_library(shadow
   SOURCES src/adjacency.cpp src/silhouette.cpp src/wedge.cpp src/frame.cpp src/visibility.cpp
-          src/reference.cpp
+          src/reference.cpp src/point_volume.cpp src/light_samples.cpp src/image_metrics.cpp
+          src/hull_clip.cpp
   DEPS penumbra::core glm::glm)

@@ -76,6 +76,20 @@ void BM_SkinFast(benchmark::State& state) {
     state.SetLabel(state.range(0) ? "blended 3x3 normals" : "inverse-transpose normals");
 }
 
+// The SSE2 baseline kernel beside the default (AVX2 + FMA where the CPU has it): the ratio of
+// the two in one run is the figure to quote.
+void BM_SkinFastSse2(benchmark::State& state) {
+    auto& f = SkinFixture::get(state, 1);
+    SkinningOptions o;
+    o.allow_avx2 = false;
+    for (auto _ : state) {
+        skin_fast(f.input, f.palette, {f.prim.positions, f.prim.normals}, {f.pos, f.nrm}, o);
+        benchmark::DoNotOptimize(f.pos.data());
+    }
+    per_vertex(state, f.vertices());
+    state.SetLabel("SSE2, inverse-transpose normals");
+}
+
 void BM_SkinFastPositionsOnly(benchmark::State& state) {
     auto& f = SkinFixture::get(state, 0);
     SkinningOptions o;
@@ -157,6 +171,7 @@ BENCHMARK(BM_SkinFast)
     ->Args({0, 10'000})
     ->ArgNames({"blended", "vertices"})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinFastSse2)->Arg(0)->ArgName("vertices")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinFastPositionsOnly)
     ->Arg(0)
     ->Arg(10'000)

@@ -53,17 +53,20 @@ TEST(AnimationSkinning, FastMatchesReferenceOnRandomData) {
             const auto palette = random_palette(rng, joints);
             auto input = build_skinning_input(p, joints);
             ASSERT_TRUE(input) << input.error().message;
-            for (NormalMode mode : {NormalMode::InverseTranspose, NormalMode::Blended3x3}) {
-                SkinningOptions o;
-                o.normal_mode = mode;
-                Outputs ref(vertices), fast(vertices);
-                skin_reference(p, palette, {p.positions, p.normals}, ref.span(), o);
-                skin_fast(*input, palette, {p.positions, p.normals}, fast.span(), o);
-                SCOPED_TRACE(testing::Message() << influences << " influences, " << vertices
-                                                << " vertices, mode " << int(mode));
-                expect_close(fast.pos, ref.pos, 1e-5f, "position");
-                expect_close(fast.nrm, ref.nrm, 1e-5f, "normal");
-            }
+            for (NormalMode mode : {NormalMode::InverseTranspose, NormalMode::Blended3x3})
+                for (bool avx2 : {false, true}) { // both kernels (AVX2 only where the CPU has it)
+                    SkinningOptions o;
+                    o.normal_mode = mode;
+                    o.allow_avx2 = avx2;
+                    Outputs ref(vertices), fast(vertices);
+                    skin_reference(p, palette, {p.positions, p.normals}, ref.span(), o);
+                    skin_fast(*input, palette, {p.positions, p.normals}, fast.span(), o);
+                    SCOPED_TRACE(testing::Message()
+                                 << influences << " influences, " << vertices << " vertices, mode "
+                                 << int(mode) << (avx2 ? ", AVX2" : ", SSE2"));
+                    expect_close(fast.pos, ref.pos, 1e-5f, "position");
+                    expect_close(fast.nrm, ref.nrm, 1e-5f, "normal");
+                }
         }
     }
 }

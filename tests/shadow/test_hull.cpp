@@ -252,5 +252,114 @@ TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
     EXPECT_EQ(off.out.wedges.wedges.size(), out.wedges.size());
 }
 
+// ---- Hulls cut beyond the receivers (clip_wedge_hull) ----
+
+// A box around the wedge's edge: receivers up to `reach` from it, so the cut is meaningful.
+struct ClippedCase {
+    WedgeHull hull;
+    glm::vec3 lo, hi;
+};
+
+bool clipped_case(const Wedge& w, float reach, ClippedCase& out) {
+    if (!build_wedge_hull(w, out.hull)) return false;
+    out.lo = glm::min(w.a, w.b) - glm::vec3(reach);
+    out.hi = glm::max(w.a, w.b) + glm::vec3(reach);
+    glm::vec4 plane;
+    if (!hull_clip_plane(out.hull, out.lo, out.hi, plane)) return false;
+    return clip_wedge_hull(out.hull, plane);
+}
+
+dvec4 triangle_plane(const WedgeHull& h, uint32_t t) {
+    dvec3 p0(h.vertices[h.triangles[t][0]]), p1(h.vertices[h.triangles[t][1]]),
+        p2(h.vertices[h.triangles[t][2]]);
+    dvec3 n = glm::cross(p1 - p0, p2 - p0);
+    return dvec4(n, -glm::dot(n, p0));
+}
+
+TEST(ShadowHullClip, CutHullsAreFiniteClosedAndWoundOutwards) {
+    HullCase hc = hull_cases();
+    size_t clipped = 0, tested = 0;
+    for (const Wedge& w : hc.wedges) {
+        if (w.front == -w.back) continue; // radius 0: a flat quad, no volume to cut
+        ++tested;
+        ClippedCase cc;
+        if (!clipped_case(w, 3.0f, cc)) continue;
+        ++clipped;
+        const WedgeHull& h = cc.hull;
+        ASSERT_LE(h.vertex_count, limits::kMaxHullVertices);
+        dvec3 centroid(0.0);
+        for (uint32_t i = 0; i < h.vertex_count; ++i) {
+            ASSERT_EQ(h.vertices[i].w, 1.0f) << "a cut hull is finite";
+            centroid += dvec3(h.vertices[i]) / double(h.vertex_count);
+        }
+        std::map<std::pair<int, int>, int> directed;
+        for (uint32_t t = 0; t < h.triangle_count; ++t)
+            for (int k = 0; k < 3; ++k)
+                ++directed[{h.triangles[t][k], h.triangles[t][(k + 1) % 3]}];
+        for (const auto& [e, n] : directed) {
+            auto rev = directed.find({e.second, e.first});
+            EXPECT_TRUE(rev != directed.end() && rev->second == n) << "open cut hull edge";
+        }
+        size_t caps = 0;
+        for (uint32_t t = 0; t < h.triangle_count; ++t) {
+            caps += h.faces[t] == WedgeFace::Far;
+            dvec4 pl = triangle_plane(h, t);
+            double len = glm::length(dvec3(pl));
+            const double extent = glm::length(dvec3(cc.hi - cc.lo));
+            if (len < 1e-6 * extent * extent) continue; // a sliver at a vertex on the cut plane
+            EXPECT_LT(glm::dot(dvec3(pl), centroid) + pl.w, 1e-6 * len) << "wound inwards";
+        }
+        EXPECT_GE(caps, 1u);
+    }
+    // Every wedge whose rays leave the box through one plane is cut; wide corner cones are not.
+    EXPECT_GT(clipped, tested * 8 / 10);
+}
+
+TEST(ShadowHullClip, SegmentsInsideTheBoxCrossExactlyOneFrontFacingTriangle) {
+    HullCase hc = hull_cases();
+    Rng rng(11);
+    size_t checked = 0;
+    for (size_t i = 0; i < hc.wedges.size(); ++i) {
+        const Wedge& w = hc.wedges[i];
+        const GpuWedge& g = hc.gpu[i];
+        if (w.front == -w.back) continue;
+        ClippedCase cc;
+        if (!clipped_case(w, 3.0f, cc)) continue;
+        const WedgeHull& h = cc.hull;
+        for (int s = 0; s < 400; ++s) {
+            glm::vec3 p = rng.in_box(cc.lo, cc.hi), e = rng.in_box(cc.lo, cc.hi);
+            if (!li::wedge_contains(g, p) || li::wedge_contains(g, e)) continue;
+            int hits = 0;
+            for (uint32_t t = 0; t < h.triangle_count; ++t) {
+                dvec4 pl = triangle_plane(h, t);
+                if (glm::dot(dvec3(pl), dvec3(e)) + pl.w <= 0.0) continue; // not front-facing
+                glm::vec4 x[3] = {h.vertices[h.triangles[t][0]], h.vertices[h.triangles[t][1]],
+                                  h.vertices[h.triangles[t][2]]};
+                hits += segment_hits(x, dvec3(e), dvec3(p));
+            }
+            EXPECT_EQ(hits, 1) << "wedge " << i;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000u);
+}
+
+TEST(ShadowHullClip, LeavesHullsAloneWhenNothingIsBeyondThePlaneOrARayDoesNotLeave) {
+    Wedge w = hull_cases().wedges.at(40);
+    WedgeHull h;
+    ASSERT_TRUE(build_wedge_hull(w, h));
+    const WedgeHull before = h;
+    // A plane behind the light: every finite vertex and ray direction on its negative side.
+    glm::vec3 m(0.0f);
+    for (uint32_t i = 0; i < h.vertex_count; ++i)
+        if (h.vertices[i].w == 0.0f) m += glm::vec3(h.vertices[i]);
+    m = glm::normalize(m);
+    EXPECT_FALSE(clip_wedge_hull(h, glm::vec4(-m, -1e3f))); // rays run away from the cut
+    EXPECT_EQ(h.vertex_count, before.vertex_count);
+    EXPECT_EQ(h.triangle_count, before.triangle_count);
+    glm::vec4 plane;
+    EXPECT_FALSE(hull_clip_plane(h, glm::vec3(1), glm::vec3(-1), plane)); // empty box
+}
+
 } // namespace
 } // namespace penumbra::shadow::test

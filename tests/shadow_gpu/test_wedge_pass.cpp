@@ -129,6 +129,31 @@ TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {
     EXPECT_LT(max_err, 0.5);
 }
 
+// LiMode::Both rasterizes each light once into its layer and the mix (two targets): the result
+// must be exactly what the single-target modes write, rounding included.
+TEST_F(WedgePassTest, BothModeEqualsThePerLightAndMixModes) {
+    auto rig = make({0.3f, 2, true}, 96, 72);
+    ASSERT_TRUE(rig);
+    rig->shadows.settings().li_mode = shadow::LiMode::Both;
+    frame(*rig);
+    auto b0 = rig->renderer->read_li(0), b1 = rig->renderer->read_li(1);
+    auto bmix = rig->renderer->read_li(render::kMixLayer);
+    rig->shadows.settings().li_mode = shadow::LiMode::PerLight;
+    frame(*rig);
+    auto p0 = rig->renderer->read_li(0), p1 = rig->renderer->read_li(1);
+    rig->shadows.settings().li_mode = shadow::LiMode::Mix;
+    frame(*rig);
+    auto mix = rig->renderer->read_li(render::kMixLayer);
+    ASSERT_EQ(b0.size(), p0.size());
+    size_t differ = 0, shadowed = 0;
+    for (size_t i = 0; i < b0.size(); ++i) {
+        differ += b0[i] != p0[i] || b1[i] != p1[i] || bmix[i] != mix[i];
+        shadowed += mix[i] < 254.5f;
+    }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_GT(shadowed, 200u); // the comparison covers shadowed pixels
+}
+
 TEST_F(WedgePassTest, ShadowsDarkenTheImageOnlyWhereLIIsLow) {
     auto rig = make({0.3f, 1, true}, 96, 72);
     ASSERT_TRUE(rig);
@@ -195,10 +220,10 @@ protected:
     }
 };
 
-// DISABLED: the stencil reference still disagrees on ~3.7% of ground pixels (stray z-fail
-// regions near the bottom of this view); the radius-0 wedges agree with the CPU hard-shadow
-// count, so the fault is in VolumeLiPass. Re-enable once it is found (issue 4, item 5).
-TEST_F(HardShadowTest, DISABLED_RadiusZeroWedgesEqualStencilShadowVolumes) {
+// The stencil volumes once disagreed here on 3.7 % of ground pixels: their side quads were wound
+// like the caps, which only a ray entering through a side and leaving through the far cap (the
+// bottom of this view) reveals. VolumeLiPass now orients them (point_volume.hpp).
+TEST_F(HardShadowTest, RadiusZeroWedgesEqualStencilShadowVolumes) {
     auto rig = make({0.0f, 1, true}, 160, 120);
     ASSERT_TRUE(rig);
     auto [wedges, stencil] = both(*rig);

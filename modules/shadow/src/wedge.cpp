@@ -34,6 +34,7 @@ WedgeStats& WedgeStats::operator+=(const WedgeStats& o) {
     dropped_over_budget += o.dropped_over_budget;
     hull_failures += o.hull_failures;
     hull_triangles += o.hull_triangles;
+    hulls_clipped += o.hulls_clipped;
     return *this;
 }
 
@@ -646,6 +647,10 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
         if (opt.build_hulls) {
             WedgeHull hull;
             if (build_wedge_hull(w, hull)) {
+                glm::vec4 cut;
+                if (opt.clip_hulls &&
+                    hull_clip_plane(hull, opt.receivers_min, opt.receivers_max, cut))
+                    st.hulls_clipped += uint32_t(clip_wedge_hull(hull, cut));
                 w.crossed_front = hull.crossed_front;
                 w.crossed_back = hull.crossed_back;
                 const uint32_t base = uint32_t(out.hull_vertices.size());

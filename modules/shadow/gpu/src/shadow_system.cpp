@@ -96,8 +96,8 @@ void build_volume(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
     for (const SilhouetteEdge& e : edges) {
         glm::vec3 a = p(e.v0), b = p(e.v1);
         glm::vec4 ai(a - c, 0.0f), bi(b - c, 0.0f);
-        out.insert(out.end(), {glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), bi});
-        out.insert(out.end(), {glm::vec4(a, 1.0f), bi, ai});
+        out.insert(out.end(), {glm::vec4(b, 1.0f), glm::vec4(a, 1.0f), ai});
+        out.insert(out.end(), {glm::vec4(b, 1.0f), ai, bi});
     }
 }
 
@@ -181,6 +181,16 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
         active.push_back(&c);
     });
     std::erase_if(casters_, [](const auto& kv) { return !kv.second->seen; });
+    // Where a scene point can be this frame: every receiver and the eye (the hulls are cut
+    // beyond it; see WedgeOptions::clip_hulls).
+    scene::Aabb receivers;
+    reg.view<scene::WorldGeometry>().each([&](const scene::WorldGeometry& g) {
+        if (!g.positions.empty()) receivers.grow(g.bounds);
+    });
+    receivers.grow(eye);
+    WedgeOptions wedge_options = settings_.wedges;
+    wedge_options.receivers_min = receivers.min;
+    wedge_options.receivers_max = receivers.max;
     if (rebuilt) timings_.adjacency_ms = adj_clock.elapsed_ms();
     timings_.casters = uint32_t(active.size());
 
@@ -225,7 +235,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             Stopwatch wed;
             w.out.clear();
             if (settings_.build_wedges) {
-                build_wedges(c.adjacency, c.positions, w.loops, light, settings_.wedges,
+                build_wedges(c.adjacency, c.positions, w.loops, light, wedge_options,
                              w.wedge_scratch, w.out);
                 w.eye_caps = count_caps(c.adjacency, c.positions, w.lit, c.bounds,
                                         query_start(light, eye), eye);

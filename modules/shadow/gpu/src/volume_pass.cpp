@@ -1,5 +1,9 @@
 #include "penumbra/shadow/volume_pass.hpp"
 
+#include "stencil_volume.hpp"
+
+#include "penumbra/shadow/point_volume.hpp"
+
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
 
@@ -30,8 +34,17 @@ void VolumeLiPass::execute(render::FrameContext& ctx) {
     const ShadowSettings& st = system_.settings();
     bool new_store = false;
     if (!f.volume_vertices.empty()) {
-        new_store = vertices_.ensure_capacity(f.volume_vertices.size() * sizeof(glm::vec4));
-        vertices_.update(0, std::span<const glm::vec4>(f.volume_vertices));
+        // ShadowSystem's volumes wind their side quads the same way round as the near cap
+        // (a -> b, like the light-facing triangle) where a closed surface needs the opposite:
+        // "count == 0" cannot see the sign, so this showed only where a ray behind the receiver
+        // enters through a side and leaves through the far cap (the stray regions at the bottom
+        // of the view, issue 4 item 5). Orient them against the caps here; a soup that is
+        // already right comes back unchanged (point_volume.hpp).
+        oriented_.assign(f.volume_vertices.begin(), f.volume_vertices.end());
+        for (const LightShadowRange& r : f.lights)
+            orient_volume_sides(std::span(oriented_).subspan(r.volume_first, r.volume_count));
+        new_store = vertices_.ensure_capacity(oriented_.size() * sizeof(glm::vec4));
+        vertices_.update(0, std::span<const glm::vec4>(oriented_));
     }
     if (!vao_ || new_store) {
         vao_ = gpu::VertexArray::create();
@@ -51,30 +64,12 @@ void VolumeLiPass::execute(render::FrameContext& ctx) {
         gpu::Framebuffer& fbo = ctx.li_fbos[per_light ? k : size_t(render::kMixLayer)];
         fbo.bind_and_viewport();
         glClearNamedFramebufferiv(fbo.id(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
-        // Count: stencil only, z-fail, no culling (both faces in one draw).
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
-        glDisable(GL_CULL_FACE);
-        glEnable(GL_STENCIL_TEST);
-        glStencilFunc(GL_ALWAYS, 0, 0xFF);
-        glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
-        glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
-        // The far cap lies at infinity, exactly on the far clip plane of the infinite
-        // projection: depth clamp keeps it (Everitt & Kilgard).
-        glEnable(GL_DEPTH_CLAMP);
-        if (r.volume_count) {
-            vp.use();
-            vao_.bind();
-            glDrawArrays(GL_TRIANGLES, GLint(r.volume_first), GLsizei(r.volume_count));
-        }
-        glDisable(GL_DEPTH_CLAMP);
+        // z-fail with both caps: right wherever the camera is (in an umbra too).
+        vp.use();
+        vao_.bind();
+        detail::count_volume_stencil(GLint(r.volume_first), GLsizei(r.volume_count), true);
         // Resolve: lit where the count is 0.
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glDisable(GL_DEPTH_TEST);
-        glStencilFunc(GL_EQUAL, 0, 0xFF);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        detail::stencil_select_lit();
         cp.use();
         empty_vao_.bind();
         if (per_light) {

@@ -22,9 +22,11 @@ Status WedgeLiPass::ensure_program(gpu::ShaderLibrary& shaders) {
     return {};
 }
 
-void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale) {
+void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
+                             float mix_scale) {
     const gpu::Program& prog = ctx.shaders.get(program_);
     prog.set("u_scale", scale);
+    prog.set("u_mix_scale", mix_scale);
     if (r.far_count) {
         // Front faces against the pre-pass depth (reversed-Z: GREATER is nearer).
         glEnable(GL_DEPTH_TEST);
@@ -105,28 +107,46 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
     glEnable(GL_DEPTH_CLAMP);
 
     size_t n = f.lights.size();
-    bool per_light = st.li_mode != LiMode::Mix;
-    bool mix = st.li_mode != LiMode::PerLight;
-    if (per_light) {
+    const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
+    float mix_clear = 0.0f;
+    for (const auto& r : f.lights)
+        mix_clear += r.eye_li;
+    mix_clear = n > 0 ? 255.0f * mix_clear / float(n) : 255.0f;
+    if (st.li_mode == LiMode::Both && n > 0) {
+        // One rasterization per light into two targets. Rebuilt each frame: cheap next to the
+        // pass, and never stale when the renderer recreates its targets.
+        ctx.li_fbos[render::kMixLayer].bind_and_viewport();
+        ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(mix_clear));
+        both_fbos_.resize(n);
+        for (size_t k = 0; k < n; ++k) {
+            const LightShadowRange& r = f.lights[k];
+            ctx.timer.begin(fmt::format("li_light{}", k));
+            gpu::Framebuffer& fbo = both_fbos_[k];
+            fbo = gpu::Framebuffer::create();
+            fbo.attach_color_layer(0, ctx.li, int(k));
+            fbo.attach_color_layer(1, ctx.li, render::kMixLayer);
+            fbo.attach_depth(ctx.depth);
+            fbo.bind_and_viewport();
+            fbo.clear_color(0, glm::vec4(255.0f * r.eye_li));
+            draw_light(ctx, r, 255.0f, mix_scale);
+            ctx.timer.end();
+        }
+    } else if (st.li_mode == LiMode::PerLight) {
         for (size_t k = 0; k < n; ++k) {
             const LightShadowRange& r = f.lights[k];
             ctx.timer.begin(fmt::format("li_light{}", k));
             ctx.li_fbos[k].bind_and_viewport();
             ctx.li_fbos[k].clear_color(0, glm::vec4(255.0f * r.eye_li));
-            draw_light(ctx, r, 255.0f);
+            draw_light(ctx, r, 255.0f, 0.0f);
             ctx.timer.end();
         }
-    }
-    if (mix && n > 0) {
+    } else if (n > 0) {
         ctx.timer.begin("li_mix");
         gpu::Framebuffer& fbo = ctx.li_fbos[render::kMixLayer];
         fbo.bind_and_viewport();
-        float clear = 0.0f;
+        fbo.clear_color(0, glm::vec4(mix_clear));
         for (const auto& r : f.lights)
-            clear += r.eye_li;
-        fbo.clear_color(0, glm::vec4(255.0f * clear / float(n)));
-        for (const auto& r : f.lights)
-            draw_light(ctx, r, 255.0f / float(n)); // §7: 255/n
+            draw_light(ctx, r, mix_scale, 0.0f);
         ctx.timer.end();
     }
     glDisable(GL_DEPTH_CLAMP);

@@ -40,7 +40,11 @@ struct SkinningOptions {
     bool normals = true; // skin normals too (shadow casting needs positions only)
     NormalMode normal_mode = NormalMode::InverseTranspose;
     size_t grain_vertices = 4096; // skin_parallel: vertices per job, at least
+    bool allow_avx2 = true;       // skin_fast: the AVX2 + FMA kernel when the CPU has it
 };
+
+// Whether skin_fast can use its AVX2 + FMA kernel on this CPU.
+bool skinning_avx2_available();
 
 // What is skinned: the primitive's bind-pose attributes, or the output of apply_morph().
 struct SkinSource {

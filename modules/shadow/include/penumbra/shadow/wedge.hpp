@@ -77,6 +77,12 @@ struct WedgeOptions {
     float parallel_threshold_deg = 0.5f;
     // Build each wedge's bounding polyhedron as triangles for the LI pass.
     bool build_hulls = true;
+    // Cut each hull just beyond `receivers` (every receiver and the eye, set per frame by the
+    // caller) instead of extruding it to infinity: hull area where no scene point can lie costs
+    // the LI pass rasterization and depth tests for nothing. Off, or with an empty box, the hulls
+    // stay infinite. The LI evaluation does not change (it never reads the hull).
+    bool clip_hulls = true;
+    glm::vec3 receivers_min{1.0f}, receivers_max{-1.0f};
     // Wedges beyond this many are dropped (and counted); clamped to kMaxWedgesPerLight.
     size_t max_wedges = limits::kMaxWedgesPerLight;
 };
@@ -113,6 +119,7 @@ struct WedgeStats {
     uint32_t dropped_over_budget = 0;
     uint32_t hull_failures = 0; // wedges left without a hull (degenerate geometry)
     uint32_t hull_triangles = 0;
+    uint32_t hulls_clipped = 0; // hulls cut at the receivers' far plane
     WedgeStats& operator+=(const WedgeStats& o);
 };
 
@@ -131,6 +138,18 @@ struct WedgeHull {
 // Computes the hull of a wedge from its (float) planes. False when the wedge is too degenerate
 // to bound (for example an edge wedge whose endpoint lies outside its own side plane).
 bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
+
+// Keeps the part of a convex hull on the negative side of `plane` (n, d) and closes it with a cap
+// face (WedgeFace::Far), counter-clockwise seen from outside like the rest. Applies only when
+// every vertex at infinity lies strictly outside (each ray leaves through the plane, so the cut
+// hull is finite); otherwise, or when nothing is outside, or the result would not fit, the hull
+// is left as it was and the function returns false.
+bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane);
+
+// The plane clip_wedge_hull cuts a hull at so that the box [lo, hi] stays whole: square to the
+// mean direction of the hull's rays, just beyond the box's farthest corner along it. False when
+// the hull has no vertex at infinity or its rays spread too wide for one plane.
+bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane);
 
 GpuWedge pack_gpu_wedge(const Wedge& wedge);
 

@@ -4,7 +4,8 @@
 // penumbra or umbra: no capping, [§8]); each fragment adds round(k·(s_i − s_f)) for the segment
 // eye → scene point, clipped analytically against its wedge. Hulls near the camera are drawn
 // with back faces and no depth test (their front faces may be behind the eye or clipped by the
-// near plane), the rest with front faces against the depth pre-pass.
+// near plane), the rest with front faces against the depth pre-pass. In LiMode::Both each light's
+// wedges are rasterized once into two targets: its own layer (x255) and the mix (x255/n).
 #pragma once
 
 #include "penumbra/gpu/buffer.hpp"
@@ -31,7 +32,8 @@ public:
 
 private:
     Status ensure_program(gpu::ShaderLibrary& shaders);
-    void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale);
+    void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
+                    float mix_scale);
 
     const ShadowSystem& system_;
     gpu::ProgramHandle program_;
@@ -40,6 +42,7 @@ private:
     gpu::VertexArray vao_;
     gpu::Texture depth_copy_;
     gpu::Framebuffer copy_fbo_;
+    std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
     double upload_ms_ = 0.0;
 };
 
