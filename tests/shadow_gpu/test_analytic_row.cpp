@@ -1,0 +1,174 @@
+// The rendered analytic check [§4.2, Fig. 8-9]: a large flat occluder with a straight edge above
+// a receiver plane, rendered through the whole pipeline (depth pre-pass, wedge LI pass), and a
+// row of pixels across the edge's penumbra compared with the closed form. Seen from a receiver
+// point the occluder's edge cuts the light's disk and the visible part is a circular segment:
+// with d the signed distance (in radii) of the disk centre from the cutting line, towards the
+// occluded side, fraction = (acos(d) - d sqrt(1 - d^2)) / pi. tests/shadow/test_analytic.cpp
+// checks the CPU model the same way and explains the intrinsic error of the paper's linear
+// interpolation (0.058 at most against a perfect linear ramp, 0.040 with the falloff).
+#include "gpu/gl_fixture.hpp"
+
+#include "penumbra/core/jobs.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/render/renderer.hpp"
+#include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/wedge_pass.hpp"
+#include "testing/paths.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+using namespace penumbra;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double segment_fraction(double d) {
+    if (d <= -1.0) return 1.0;
+    if (d >= 1.0) return 0.0;
+    return (std::acos(d) - d * std::sqrt(1.0 - d * d)) / kPi;
+}
+
+// Signed distance, in radii, of the light disk's centre (the disk square to c - p) from the
+// line where the plane through p and the occluder's edge cuts it; positive towards the occluder.
+double disk_offset(glm::dvec3 p, glm::dvec3 c, double r, glm::dvec3 edge_point, glm::dvec3 edge_dir,
+                   glm::dvec3 inside_point) {
+    glm::dvec3 n = glm::normalize(glm::cross(edge_point - p, edge_dir));
+    if (glm::dot(n, inside_point - p) < 0.0) n = -n;
+    glm::dvec3 m = glm::normalize(c - p);
+    glm::dvec3 n_in_disk = n - m * glm::dot(n, m);
+    return glm::dot(n, c - p) / glm::length(n_in_disk) / r;
+}
+
+void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v) {
+    const glm::vec3 n = glm::normalize(glm::cross(u, v));
+    const uint32_t base = uint32_t(p.positions.size());
+    for (glm::vec3 c : {o, o + u, o + u + v, o + v}) {
+        p.positions.push_back(c);
+        p.normals.push_back(n);
+    }
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+        p.indices.push_back(base + i);
+}
+
+constexpr float kOccluderHeight = 5.0f;
+
+// Ground y = 0; occluder y = 5 over x in [-60, 0], z in [-60, 4], its straight edge along z at
+// x = 0; one light of radius r at (lx, ly, 0).
+std::shared_ptr<assets::Model> edge_scene(glm::vec3 light, float radius) {
+    auto m = std::make_shared<assets::Model>();
+    m->source = "analytic-edge";
+    m->materials.push_back(assets::Material{});
+    assets::Primitive ground, occluder;
+    add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
+    add_quad(occluder, {-60, kOccluderHeight, 4}, {60, 0, 0}, {0, 0, -64});
+    m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
+    for (int i = 0; i < 2; ++i) {
+        assets::Node n;
+        n.name = m->meshes[size_t(i)].name;
+        n.mesh = i;
+        m->nodes.push_back(n);
+        m->roots.push_back(i);
+    }
+    m->lights.push_back({"light", glm::vec3(1.0f), 100.0f, 0.0f, radius});
+    assets::Node l;
+    l.name = "light";
+    l.light = 0;
+    l.local.translation = light;
+    m->nodes.push_back(l);
+    m->roots.push_back(2);
+    return m;
+}
+
+struct RowResult {
+    double mean = 0.0, max = 0.0;
+    double intrinsic_mean = 0.0; // a perfect linear ramp (or its falloff) on the same pixels
+    int samples = 0;
+};
+
+class AnalyticRowTest : public test::GlTest {
+protected:
+    RowResult render_row(glm::vec3 light, float radius, bool falloff, int size) {
+        ecs::Registry reg;
+        scene::instantiate(reg, edge_scene(light, radius));
+        render::RendererOptions o;
+        o.width = o.height = size;
+        o.shader_dirs = {test::content_dir() / "shaders"};
+        o.hot_reload = false;
+        auto r = render::Renderer::create(o);
+        EXPECT_TRUE(r) << (r ? "" : r.error().message);
+        if (!r) return {};
+        shadow::ShadowSystem shadows;
+        shadows.settings().li_mode = shadow::LiMode::PerLight;
+        shadows.settings().falloff = falloff;
+        shadow::WedgeLiPass pass(shadows);
+        (*r)->set_visibility_pass(&pass);
+        // The edge's shadow on the ground, and a camera beside the occluder looking at it (its
+        // row of pixels through the image centre runs across the penumbra).
+        const glm::dvec3 c(light);
+        const double x_shadow = c.x * (1.0 - c.y / (c.y - kOccluderHeight));
+        const glm::vec3 target(float(x_shadow), 0.0f, 0.0f);
+        const glm::vec3 eye = target + glm::vec3(0.0f, 2.0f, 8.0f);
+        const scene::CameraView view = scene::look_at(eye, target, {0.5f, 0.1f}, size, size);
+        shadows.update(reg, jobs_, view.position, 0.2f);
+        (*r)->render(reg, view);
+        const auto li = (*r)->read_li(0);
+        const auto depth = (*r)->read_depth();
+        RowResult res;
+        const int y = size / 2;
+        for (int x = 0; x < size; ++x) {
+            const float d = depth[size_t(y) * size + x];
+            if (d <= 0.0f) continue;
+            const glm::vec4 ndc((x + 0.5f) / size * 2 - 1, (size - 1 - y + 0.5f) / size * 2 - 1, d,
+                                1);
+            const glm::vec4 wp = view.inv_view_proj * ndc;
+            const glm::dvec3 p = glm::dvec3(glm::vec3(wp) / wp.w);
+            if (std::abs(p.y) > 1e-2) continue; // the ground only
+            const double off = disk_offset(p, c, radius, {0, kOccluderHeight, 0}, {0, 0, 1},
+                                           {-1, kOccluderHeight, 0});
+            if (off <= -1.0 || off >= 1.0) continue; // the penumbra only
+            const double truth = segment_fraction(off);
+            const double err = std::abs(li[size_t(y) * size + x] / 255.0 - truth);
+            double ramp = (1.0 - off) / 2.0;
+            if (falloff) ramp = ramp * ramp * (3.0 - 2.0 * ramp);
+            res.intrinsic_mean += std::abs(ramp - truth);
+            res.mean += err;
+            res.max = std::max(res.max, err);
+            ++res.samples;
+        }
+        if (res.samples) res.mean /= res.samples, res.intrinsic_mean /= res.samples;
+        return res;
+    }
+
+    JobSystem jobs_{1};
+};
+
+TEST_F(AnalyticRowTest, RenderedPenumbraFollowsTheCircularSegment) {
+    struct Case {
+        glm::vec3 light;
+        float radius;
+    };
+    for (const Case& k : {Case{{1.5f, 10.0f, 0.0f}, 1.0f}, Case{{-1.0f, 12.0f, 0.0f}, 0.5f},
+                          Case{{2.0f, 11.0f, 0.0f}, 1.5f}})
+        for (bool falloff : {false, true}) {
+            const RowResult r = render_row(k.light, k.radius, falloff, 256);
+            std::printf("[ analytic row ] light (%.1f, %.0f, 0) r %.1f %-8s %3d px  mean %.4f "
+                        "max %.4f (a perfect ramp: mean %.4f)\n",
+                        k.light.x, k.light.y, k.radius, falloff ? "falloff" : "linear", r.samples,
+                        r.mean, r.max, r.intrinsic_mean);
+            SCOPED_TRACE(testing::Message() << "light x " << k.light.x << " falloff " << falloff);
+            EXPECT_GT(r.samples, 40); // the row crosses the penumbra
+            // The CPU model's bound (test_analytic.cpp) plus one 8-bit step of rounding.
+            EXPECT_LT(r.max, (falloff ? 0.040 : 0.058) + 0.015 + 1.0 / 255.0);
+            EXPECT_LT(r.mean, r.intrinsic_mean + 0.01);
+        }
+}
+
+} // namespace
