@@ -15,6 +15,7 @@
 // a few degrees and shift s by up to 0.016 mid-penumbra (measured; the paper's construction
 // shares this); the paper's f = c - r n planes sit at atan(r/D) instead of the tangent's
 // asin(r/D); the disk model is not exactly the solid angle (checked separately below: 0.001).
+#include "analytic_edge.hpp"
 #include "helpers.hpp"
 
 #include <glm/geometric.hpp>
@@ -26,28 +27,12 @@
 namespace penumbra::shadow::test {
 namespace {
 
+using penumbra::test::disk_offset;
+using penumbra::test::segment_fraction;
 constexpr double kPi = std::numbers::pi;
-
-double segment_fraction(double d) {
-    if (d <= -1.0) return 1.0;
-    if (d >= 1.0) return 0.0;
-    return (std::acos(d) - d * std::sqrt(1.0 - d * d)) / kPi;
-}
 
 double smoothstep01(double s) {
     return s * s * (3.0 - 2.0 * s);
-}
-
-// Signed distance, in radii, of the light's disk centre from the line where the plane through
-// p and the occluder's edge cuts the disk (the disk is perpendicular to c - p), positive towards
-// the occluder.
-double disk_offset(glm::dvec3 p, glm::dvec3 c, double r, glm::dvec3 edge_point, glm::dvec3 edge_dir,
-                   glm::dvec3 inside_point) {
-    glm::dvec3 n = glm::normalize(glm::cross(edge_point - p, edge_dir));
-    if (glm::dot(n, inside_point - p) < 0.0) n = -n; // positive: the occluded side
-    glm::dvec3 m = glm::normalize(c - p);
-    glm::dvec3 n_in_disk = n - m * glm::dot(n, m);
-    return glm::dot(n, c - p) / glm::length(n_in_disk) / r;
 }
 
 struct RowStats {

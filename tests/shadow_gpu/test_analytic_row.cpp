@@ -6,6 +6,7 @@
 // occluded side, fraction = (acos(d) - d sqrt(1 - d^2)) / pi. tests/shadow/test_analytic.cpp
 // checks the CPU model the same way and explains the intrinsic error of the paper's linear
 // interpolation (0.058 at most against a perfect linear ramp, 0.040 with the falloff).
+#include "../shadow/analytic_edge.hpp"
 #include "gpu/gl_fixture.hpp"
 
 #include "penumbra/core/jobs.hpp"
@@ -22,30 +23,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 using namespace penumbra;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-double segment_fraction(double d) {
-    if (d <= -1.0) return 1.0;
-    if (d >= 1.0) return 0.0;
-    return (std::acos(d) - d * std::sqrt(1.0 - d * d)) / kPi;
-}
-
-// Signed distance, in radii, of the light disk's centre (the disk square to c - p) from the
-// line where the plane through p and the occluder's edge cuts it; positive towards the occluder.
-double disk_offset(glm::dvec3 p, glm::dvec3 c, double r, glm::dvec3 edge_point, glm::dvec3 edge_dir,
-                   glm::dvec3 inside_point) {
-    glm::dvec3 n = glm::normalize(glm::cross(edge_point - p, edge_dir));
-    if (glm::dot(n, inside_point - p) < 0.0) n = -n;
-    glm::dvec3 m = glm::normalize(c - p);
-    glm::dvec3 n_in_disk = n - m * glm::dot(n, m);
-    return glm::dot(n, c - p) / glm::length(n_in_disk) / r;
-}
+using test::disk_offset;
+using test::segment_fraction;
 
 void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v) {
     const glm::vec3 n = glm::normalize(glm::cross(u, v));
