@@ -22,14 +22,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 namespace penumbra::shadow::test {
 namespace {
 
 using penumbra::test::disk_offset;
 using penumbra::test::segment_fraction;
-constexpr double kPi = std::numbers::pi;
 
 double smoothstep01(double s) {
     return s * s * (3.0 - 2.0 * s);
