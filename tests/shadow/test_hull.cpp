@@ -252,7 +252,7 @@ TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
     EXPECT_EQ(off.out.wedges.wedges.size(), out.wedges.size());
 }
 
-// ---- Hulls cut beyond the receivers (clip_wedge_hull) ----
+// ---- Hulls cut to the receivers' box (clip_hull_to_box, clip_wedge_hull) ----
 
 // A box around the wedge's edge: receivers up to `reach` from it, so the cut is meaningful.
 struct ClippedCase {
@@ -264,9 +264,7 @@ bool clipped_case(const Wedge& w, float reach, ClippedCase& out) {
     if (!build_wedge_hull(w, out.hull)) return false;
     out.lo = glm::min(w.a, w.b) - glm::vec3(reach);
     out.hi = glm::max(w.a, w.b) + glm::vec3(reach);
-    glm::vec4 plane;
-    if (!hull_clip_plane(out.hull, out.lo, out.hi, plane)) return false;
-    return clip_wedge_hull(out.hull, plane);
+    return clip_hull_to_box(out.hull, out.lo, out.hi);
 }
 
 dvec4 triangle_plane(const WedgeHull& h, uint32_t t) {
@@ -290,6 +288,13 @@ TEST(ShadowHullClip, CutHullsAreFiniteClosedAndWoundOutwards) {
         dvec3 centroid(0.0);
         for (uint32_t i = 0; i < h.vertex_count; ++i) {
             ASSERT_EQ(h.vertices[i].w, 1.0f) << "a cut hull is finite";
+            const glm::vec3 v(h.vertices[i]), slack(0.05f);
+            EXPECT_TRUE(glm::all(glm::greaterThanEqual(v, cc.lo - slack)) &&
+                        glm::all(glm::lessThanEqual(v, cc.hi + slack)))
+                << "a cut hull stays within the box: vertex " << i << " of " << h.vertex_count
+                << " at " << v.x << " " << v.y << " " << v.z << ", box " << cc.lo.x << " "
+                << cc.lo.y << " " << cc.lo.z << " .. " << cc.hi.x << " " << cc.hi.y << " "
+                << cc.hi.z << ", triangles " << h.triangle_count;
             centroid += dvec3(h.vertices[i]) / double(h.vertex_count);
         }
         std::map<std::pair<int, int>, int> directed;

@@ -3,3 +3,10 @@ penumbra_test(shadow_gpu
           ../render/scene_fixture.cpp
   DEPS penumbra::shadow_gpu penumbra::render penumbra::scene penumbra_gl_testing
   LABELS gl)
+penumbra_benchmark(li_pass
+  SOURCES bench_li_pass.cpp ../render/scene_fixture.cpp
+  DEPS penumbra::shadow_gpu penumbra::render penumbra::scene penumbra::assets penumbra_gl_testing)
+if(TARGET bench_li_pass)
+  target_compile_definitions(bench_li_pass PRIVATE
+    PENUMBRA_GENERATED_CONTENT="${CMAKE_BINARY_DIR}/content")
+endif()

@@ -19,6 +19,12 @@ namespace {
 // is far away and badly conditioned.
 constexpr float kMinExitCosine = 0.02f;
 
+// How far outside the receivers' box the cuts go: receivers on the box's faces stay inside.
+float box_margin(glm::vec3 lo, glm::vec3 hi) {
+    return 1e-3f * glm::length(hi - lo) +
+           1e-5f * glm::length(glm::max(glm::abs(lo), glm::abs(hi))) + 1e-5f;
+}
+
 } // namespace
 
 bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane) {
@@ -41,117 +47,188 @@ bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec
     float far = 0.0f;
     for (int k = 0; k < 3; ++k)
         far += m[k] > 0.0f ? m[k] * hi[k] : m[k] * lo[k];
-    const float margin = 1e-3f * glm::length(hi - lo) + 1e-4f * std::abs(far) + 1e-5f;
+    const float margin = 2.0f * box_margin(lo, hi) + 1e-4f * std::abs(far);
     plane = glm::vec4(m, -(far + margin));
     return std::isfinite(plane.w);
 }
 
-bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
-    constexpr uint32_t kMaxV = limits::kMaxHullVertices;
-    constexpr uint32_t kMaxT = limits::kMaxHullTriangles;
+namespace {
+
+// The hull as convex face polygons while it is cut: a cut keeps one polygon per face (no
+// triangle splitting), so seven cuts add at most seven faces and the final fan triangulation
+// has the fewest triangles.
+struct PolyHull {
+    static constexpr uint32_t kMaxVertices = 40, kMaxFaces = 24, kMaxFaceVertices = 16;
+    struct Face {
+        std::array<uint8_t, kMaxFaceVertices> v;
+        uint32_t count = 0;
+        WedgeFace face = WedgeFace::Far;
+    };
+    std::array<glm::vec4, kMaxVertices> vertices;
+    uint32_t vertex_count = 0;
+    std::array<Face, kMaxFaces> faces;
+    uint32_t face_count = 0;
+};
+
+PolyHull to_polygons(const WedgeHull& h) {
+    PolyHull p;
+    for (uint32_t i = 0; i < h.vertex_count; ++i)
+        p.vertices[p.vertex_count++] = h.vertices[i];
+    for (uint32_t t = 0; t < h.triangle_count && t < PolyHull::kMaxFaces; ++t) {
+        PolyHull::Face& f = p.faces[p.face_count++];
+        f.v = {h.triangles[t][0], h.triangles[t][1], h.triangles[t][2]};
+        f.count = 3;
+        f.face = h.faces[t];
+    }
+    return p;
+}
+
+bool to_triangles(const PolyHull& p, WedgeHull& h) {
+    WedgeHull out;
+    out.crossed_front = h.crossed_front;
+    out.crossed_back = h.crossed_back;
+    // Only the vertices faces use (the cut ones are gone), renumbered.
+    std::array<uint8_t, PolyHull::kMaxVertices> remap;
+    remap.fill(0xff);
+    for (uint32_t f = 0; f < p.face_count; ++f)
+        for (uint32_t k = 0; k < p.faces[f].count; ++k) {
+            const uint8_t v = p.faces[f].v[k];
+            if (remap[v] != 0xff) continue;
+            if (out.vertex_count == limits::kMaxHullVertices) return false;
+            remap[v] = uint8_t(out.vertex_count);
+            out.vertices[out.vertex_count++] = p.vertices[v];
+        }
+    for (uint32_t f = 0; f < p.face_count; ++f) {
+        const PolyHull::Face& face = p.faces[f];
+        for (uint32_t k = 1; k + 1 < face.count; ++k) {
+            if (out.triangle_count == limits::kMaxHullTriangles) return false;
+            out.triangles[out.triangle_count][0] = remap[face.v[0]];
+            out.triangles[out.triangle_count][1] = remap[face.v[k]];
+            out.triangles[out.triangle_count][2] = remap[face.v[k + 1]];
+            out.faces[out.triangle_count++] = face.face;
+        }
+    }
+    h = out;
+    return true;
+}
+
+// Sutherland-Hodgman on every face polygon in homogeneous coordinates, then the cap polygon from
+// the cut edges. False (and p unchanged) when nothing is outside, when a vertex at infinity is
+// not strictly outside (the cut hull would be unbounded), or when the result would not fit.
+bool clip_polygons(PolyHull& p, glm::vec4 plane) {
     const glm::vec3 n(plane);
-    std::array<float, kMaxV> dist{};
+    std::array<float, PolyHull::kMaxVertices> dist{};
+    // Only the vertices faces still use: earlier cuts leave the ones they removed in the list.
+    std::array<bool, PolyHull::kMaxVertices> used{};
+    for (uint32_t f = 0; f < p.face_count; ++f)
+        for (uint32_t k = 0; k < p.faces[f].count; ++k)
+            used[p.faces[f].v[k]] = true;
     bool any_outside = false;
-    for (uint32_t i = 0; i < hull.vertex_count; ++i) {
-        const glm::vec4& v = hull.vertices[i];
+    for (uint32_t i = 0; i < p.vertex_count; ++i) {
+        if (!used[i]) continue;
+        const glm::vec4& v = p.vertices[i];
         dist[i] = glm::dot(n, glm::vec3(v)) + plane.w * v.w;
         if (!std::isfinite(dist[i])) return false;
-        // A ray that does not leave through the plane would make the cut hull unbounded.
         if (v.w == 0.0f && !(dist[i] > 0.0f)) return false;
         any_outside |= dist[i] > 0.0f;
     }
     if (!any_outside) return false;
 
-    WedgeHull out;
-    out.crossed_front = hull.crossed_front;
-    out.crossed_back = hull.crossed_back;
-    std::array<uint8_t, kMaxV> remap;
-    remap.fill(0xff);
-    for (uint32_t i = 0; i < hull.vertex_count; ++i)
-        if (dist[i] <= 0.0f) {
-            remap[i] = uint8_t(out.vertex_count);
-            out.vertices[out.vertex_count++] = hull.vertices[i];
-        }
-    // One new vertex per cut edge, shared by the two triangles on it (keyed inside, outside).
+    PolyHull out;
+    out.vertices = p.vertices; // indices stay valid; unused ones are dropped by to_triangles
+    out.vertex_count = p.vertex_count;
     struct Cut {
         uint8_t inside, outside, vertex;
     };
-    std::array<Cut, kMaxV * 2> cuts;
+    std::array<Cut, PolyHull::kMaxVertices> cuts;
     uint32_t cut_count = 0;
     bool overflow = false;
     auto cut_vertex = [&](uint8_t i, uint8_t o) -> uint8_t {
         for (uint32_t k = 0; k < cut_count; ++k)
             if (cuts[k].inside == i && cuts[k].outside == o) return cuts[k].vertex;
-        if (out.vertex_count == kMaxV || cut_count == cuts.size()) {
+        if (out.vertex_count == PolyHull::kMaxVertices || cut_count == cuts.size()) {
             overflow = true;
             return 0;
         }
         // The inside vertex is finite (every vertex at infinity is outside).
-        const glm::vec3 p(hull.vertices[i]);
-        const glm::vec4& q = hull.vertices[o];
-        glm::vec3 x;
-        if (q.w == 0.0f)
-            x = p + (-dist[i] / dist[o]) * glm::vec3(q); // dist[o] = n · direction
-        else
-            x = p + (dist[i] / (dist[i] - dist[o])) * (glm::vec3(q) - p);
+        const glm::vec3 a(p.vertices[i]);
+        const glm::vec4& b = p.vertices[o];
+        const glm::vec3 x = b.w == 0.0f ? a + (-dist[i] / dist[o]) * glm::vec3(b)
+                                        : a + (dist[i] / (dist[i] - dist[o])) * (glm::vec3(b) - a);
         const uint8_t v = uint8_t(out.vertex_count);
         out.vertices[out.vertex_count++] = glm::vec4(x, 1.0f);
         cuts[cut_count++] = {i, o, v};
         return v;
     };
-    // Cap boundary: each cut triangle contributes the edge enter -> leave (the reverse of its own
-    // new edge leave -> enter), so the cap winds counter-clockwise seen from outside.
-    std::array<uint8_t, kMaxV> cap_next;
+    // Each cut face contributes the cap edge enter -> leave (the reverse of its own new edge
+    // leave -> enter), so the cap winds counter-clockwise seen from outside like the rest.
+    std::array<uint8_t, PolyHull::kMaxVertices> cap_next;
     cap_next.fill(0xff);
     uint32_t cap_edges = 0;
-    auto emit = [&](uint8_t a, uint8_t b, uint8_t c, WedgeFace f) {
-        if (out.triangle_count == kMaxT) {
-            overflow = true;
-            return;
-        }
-        out.triangles[out.triangle_count][0] = a;
-        out.triangles[out.triangle_count][1] = b;
-        out.triangles[out.triangle_count][2] = c;
-        out.faces[out.triangle_count++] = f;
-    };
-    for (uint32_t t = 0; t < hull.triangle_count && !overflow; ++t) {
-        std::array<uint8_t, 4> poly;
-        uint32_t size = 0;
+    for (uint32_t f = 0; f < p.face_count; ++f) {
+        const PolyHull::Face& in = p.faces[f];
+        PolyHull::Face poly;
+        poly.face = in.face;
         uint8_t enter = 0xff, leave = 0xff;
-        for (int k = 0; k < 3; ++k) {
-            const uint8_t i = hull.triangles[t][k], j = hull.triangles[t][(k + 1) % 3];
+        for (uint32_t k = 0; k < in.count; ++k) {
+            const uint8_t i = in.v[k], j = in.v[(k + 1) % in.count];
             const bool in_i = dist[i] <= 0.0f, in_j = dist[j] <= 0.0f;
-            if (in_i) poly[size++] = remap[i];
-            if (in_i && !in_j) poly[size++] = leave = cut_vertex(i, j);
-            if (!in_i && in_j) poly[size++] = enter = cut_vertex(j, i);
+            if (poly.count + 2 > PolyHull::kMaxFaceVertices) return false;
+            if (in_i) poly.v[poly.count++] = i;
+            if (in_i && !in_j) poly.v[poly.count++] = leave = cut_vertex(i, j);
+            if (!in_i && in_j) poly.v[poly.count++] = enter = cut_vertex(j, i);
         }
-        if (overflow) break;
-        for (uint32_t k = 1; k + 1 < size; ++k)
-            emit(poly[0], poly[k], poly[k + 1], hull.faces[t]);
+        if (overflow) return false;
+        if (poly.count >= 3) {
+            if (out.face_count == PolyHull::kMaxFaces) return false;
+            out.faces[out.face_count++] = poly;
+        }
         if (enter != 0xff && leave != 0xff) {
             if (cap_next[enter] != 0xff) return false; // not a simple loop: leave the hull
             cap_next[enter] = leave;
             ++cap_edges;
         }
     }
-    if (overflow || cap_edges < 3) return false;
-    // Walk the cap loop; it must visit every cap edge once.
+    if (cap_edges < 3 || out.face_count == PolyHull::kMaxFaces ||
+        cap_edges > PolyHull::kMaxFaceVertices)
+        return false;
     uint8_t start = 0xff;
     for (uint32_t v = 0; v < out.vertex_count && start == 0xff; ++v)
         if (cap_next[v] != 0xff) start = uint8_t(v);
-    std::array<uint8_t, kMaxV> loop;
-    uint32_t loop_size = 0;
-    for (uint8_t v = start; loop_size <= cap_edges; v = cap_next[v]) {
+    PolyHull::Face cap;
+    cap.face = WedgeFace::Far;
+    for (uint8_t v = start; cap.count <= cap_edges; v = cap_next[v]) {
         if (v == 0xff) return false;
-        loop[loop_size++] = v;
+        cap.v[cap.count++] = v;
         if (cap_next[v] == start) break;
     }
-    if (loop_size != cap_edges) return false;
-    for (uint32_t k = 1; k + 1 < loop_size; ++k)
-        emit(loop[0], loop[k], loop[k + 1], WedgeFace::Far);
-    if (overflow) return false;
-    hull = out;
+    if (cap.count != cap_edges) return false;
+    out.faces[out.face_count++] = cap;
+    p = out;
     return true;
+}
+
+} // namespace
+
+bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi) {
+    glm::vec4 cut;
+    if (!hull_clip_plane(hull, lo, hi, cut)) return false;
+    PolyHull p = to_polygons(hull);
+    if (!clip_polygons(p, cut)) return false;
+    // Now finite: the box's own faces cut what lies beyond it (under the ground, past its edges).
+    const float m = box_margin(lo, hi);
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 n(0.0f);
+        n[axis] = 1.0f;
+        clip_polygons(p, glm::vec4(n, -(hi[axis] + m)));
+        clip_polygons(p, glm::vec4(-n, lo[axis] - m));
+    }
+    return to_triangles(p, hull);
+}
+
+bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
+    PolyHull p = to_polygons(hull);
+    return clip_polygons(p, plane) && to_triangles(p, hull);
 }
 
 } // namespace penumbra::shadow

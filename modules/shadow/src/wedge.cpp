@@ -647,10 +647,9 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
         if (opt.build_hulls) {
             WedgeHull hull;
             if (build_wedge_hull(w, hull)) {
-                glm::vec4 cut;
-                if (opt.clip_hulls &&
-                    hull_clip_plane(hull, opt.receivers_min, opt.receivers_max, cut))
-                    st.hulls_clipped += uint32_t(clip_wedge_hull(hull, cut));
+                if (opt.clip_hulls)
+                    st.hulls_clipped +=
+                        uint32_t(clip_hull_to_box(hull, opt.receivers_min, opt.receivers_max));
                 w.crossed_front = hull.crossed_front;
                 w.crossed_back = hull.crossed_back;
                 const uint32_t base = uint32_t(out.hull_vertices.size());

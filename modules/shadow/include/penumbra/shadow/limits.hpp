@@ -18,11 +18,11 @@ inline constexpr size_t kMaxWedgesPerLight = 65536;
 inline constexpr uint32_t kMaxCornerWedgesPerVertex = 16;
 
 // Vertices of one wedge's bounding polyhedron and triangles of its hull: 6 vertices (two edge
-// endpoints, four far points or crossing points) and 8 triangles in every case of Fig. 6; cut
-// at the receivers' far plane (clip_wedge_hull) a hull keeps at most its 4 finite vertices and
-// gains one per cut edge (at most 9 edges), and every triangle becomes at most a quad (2
-// triangles) plus the cap's fan.
-inline constexpr uint32_t kMaxHullVertices = 16;
-inline constexpr uint32_t kMaxHullTriangles = 32;
+// endpoints, four far points or crossing points) and 8 triangles in every case of Fig. 6. Cut to
+// the receivers' box (clip_hull_to_box: up to 7 planes, each adding a face) a hull has up to 12
+// faces; room is left for the triangulation's extra vertices on cut diagonals, and a cut that
+// would overflow is skipped.
+inline constexpr uint32_t kMaxHullVertices = 24;
+inline constexpr uint32_t kMaxHullTriangles = 48;
 
 } // namespace penumbra::shadow::limits

@@ -151,6 +151,12 @@ bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane);
 // the hull has no vertex at infinity or its rays spread too wide for one plane.
 bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane);
 
+// Cuts a hull down to (about) the box [lo, hi]: first at hull_clip_plane (which makes it finite),
+// then at each face of the box, expanded by a small margin, that it crosses. A cut that would
+// not fit the hull's limits is skipped (the hull stays a valid, larger bound). False when the
+// hull could not be made finite (it is then unchanged).
+bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi);
+
 GpuWedge pack_gpu_wedge(const Wedge& wedge);
 
 // Everything one light produces, kept between frames so vectors keep their storage.
