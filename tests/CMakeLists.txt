@@ -9,7 +9,7 @@ target_compile_definitions(penumbra_testing PRIVATE
   PENUMBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 foreach(dir core ecs platform gpu assets module app scene animation shadow shadow_gpu render debug_ui
-            sample flythrough tools)
+            sample flythrough tools fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -35,3 +35,4 @@ add_custom_command(OUTPUT ${_scene_files}
   DEPENDS penumbra-gen-scenes
   COMMENT "Generating the test scenes into ${_dir}" VERBATIM)
 add_custom_target(penumbra_content ALL DEPENDS ${_humanoid_files} ${_scene_files})
+add_subdirectory(level) # the sample game level (game/tools/level)

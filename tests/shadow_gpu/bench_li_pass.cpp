@@ -2,7 +2,8 @@
 // hull cutting at the receivers (WedgeOptions::clip_hulls) on and off, on the hand-built render
 // fixture and on the generated default scene (skinned humanoid, 2 lights). Counters: the LI
 // pass and the whole frame in ms (glFinish-bracketed), wedges and hull triangles per frame.
-// Compare the variants as ratios within one run.
+// Compare the variants as ratios within one run; PENUMBRA_SHADER_DIR points the renderer at a
+// copy of content/shaders for experiments.
 #include "../render/scene_fixture.hpp"
 #include "gpu/gl_fixture.hpp"
 
@@ -19,6 +20,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 using namespace penumbra;
@@ -50,6 +52,8 @@ void BM_WedgeLiPass(benchmark::State& state) {
     render::RendererOptions o;
     o.width = o.height = size;
     o.shader_dirs = {test::content_dir() / "shaders"};
+    // Shader experiments without touching the tree: PENUMBRA_SHADER_DIR=/copy/of/shaders.
+    if (const char* dir = std::getenv("PENUMBRA_SHADER_DIR"); dir && *dir) o.shader_dirs = {dir};
     o.hot_reload = false;
     o.timing = gpu::TimingMode::Finish;
     auto r = render::Renderer::create(o);

@@ -7,6 +7,7 @@
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/li_eval.hpp"
+#include "penumbra/shadow/point_volume.hpp"
 #include "penumbra/shadow/shadow_system.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
@@ -267,6 +268,25 @@ TEST_F(HardShadowTest, CameraInsideTheUmbraRadiusZeroStillEqualsStencil) {
 } // namespace
 
 namespace {
+
+TEST(ShadowSystem, HardVolumesAreClosedAndWoundOutwards) {
+    // Regression: the side quads once wound like the near cap (a -> b), which the stencil's
+    // "count == 0" hid except behind receivers. orient_volume_sides finds nothing to flip in a
+    // soup that is already consistent with its caps.
+    ecs::Registry reg;
+    scene::instantiate(reg, test::make_test_scene({0.0f, 2, true}));
+    shadow::ShadowSystem shadows;
+    shadows.settings().build_wedges = false;
+    shadows.settings().build_volumes = true;
+    JobSystem jobs(1);
+    shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+    std::vector<glm::vec4> tris = shadows.frame().volume_vertices;
+    ASSERT_GT(tris.size(), 300u);
+    for (const auto& r : shadows.frame().lights)
+        EXPECT_EQ(shadow::orient_volume_sides(std::span(tris).subspan(r.volume_first,
+                                                                      r.volume_count)),
+                  0u);
+}
 
 TEST(ShadowSystem, RepeatedFramesGiveTheSameWedges) {
     // Per-pair buffers live across frames: nothing may accumulate from one frame to the next.

@@ -1,214 +1,85 @@
-// penumbra-flythrough: renders a scene headless (or in a window) for a number of fixed-step
-// frames and writes what it drew. The --scene/--camera/--size/--frames/--dump-li interface is
-// used by tools outside the project; keep it stable.
+// penumbra-flythrough: renders scenes headless (or in a window) along camera paths at a fixed
+// simulation step, measures every frame and writes reports; sweeps and the default suite run
+// every shadow method side by side in one process. The --scene/--camera/--size/--frames/
+// --dump-li interface is used by tools outside the project; keep it stable.
+#include "methods.hpp"
 #include "options.hpp"
-#include "scene_setup.hpp"
+#include "runner.hpp"
 
-#include "penumbra/animation/animation_system.hpp"
-#include "penumbra/app/app.hpp"
-#include "penumbra/core/image.hpp"
 #include "penumbra/core/log.hpp"
-#include "penumbra/gpu/gl.hpp"
-#include "penumbra/render/renderer.hpp"
-#include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/debug_view.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
-#include "penumbra/shadow/volume_pass.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <map>
+#include <cstdlib>
 
 using namespace penumbra;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path default_content_dir() {
-    if (const char* env = std::getenv("PENUMBRA_CONTENT_DIR"); env && *env) return env;
-    return PENUMBRA_CONTENT_DIR;
-}
-
-Status dump_li(const fs::path& dir, render::Renderer& r, size_t lights) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return Error::make(Errc::IoError, "{}: cannot create ({})", dir.string(), ec.message());
-    int w = r.width(), h = r.height();
-    auto depth = r.read_depth();
-    Image8 mask(w, h, 1);
-    for (size_t i = 0; i < depth.size(); ++i)
-        mask.pixels[i] = depth[i] > 0.0f ? 255 : 0;
-    auto to16 = [&](const std::vector<float>& li) {
-        Image16 img(w, h, 1);
-        for (size_t i = 0; i < li.size(); ++i)
-            img.pixels[i] = mask.pixels[i] ? uint16_t(std::lround(li[i] / 255.0f * 65535.0f)) : 0;
-        return img;
-    };
-    for (size_t k = 0; k < lights; ++k)
-        if (auto s = write_png16(dir / fmt::format("light{}.png", k), to16(r.read_li(int(k)))); !s)
-            return s;
-    if (auto s = write_png16(dir / "mix.png", to16(r.read_li(render::kMixLayer))); !s) return s;
-    return write_png(dir / "mask.png", mask);
-}
-
-int run(const flythrough::Options& opt) {
-    app::AppDesc desc;
-    desc.context.headless = !opt.window;
-    desc.context.width = opt.width;
-    desc.context.height = opt.height;
-    desc.context.title = "Penumbra flythrough";
-    desc.context.vsync = false;
-    desc.fixed_dt = opt.dt;
-    desc.fixed_frame_time = true;
-    auto app = app::App::create(desc);
-    if (!app) {
-        std::fprintf(stderr, "penumbra-flythrough: %s\n", app.error().message.c_str());
-        return 2;
-    }
-    auto& reg = (*app)->registry();
-    auto scene =
-        flythrough::load_scene(reg, opt.scene, opt.camera, {opt.light_count, opt.light_radius});
-    if (!scene) {
-        std::fprintf(stderr, "penumbra-flythrough: %s\n", scene.error().message.c_str());
-        return 1;
-    }
-    // Animation at the fixed step; skinning once per rendered frame, after the transforms.
-    animation::add_default_animators(reg);
-    animation::SkinningSystem skinning;
-    if (auto s = (*app)->fixed_schedule().add_system(
-            {"animate",
-             "animate",
-             {},
-             {},
-             [](ecs::Registry& r, double dt) { animation::animate(r, float(dt)); }});
-        !s) {
-        std::fprintf(stderr, "penumbra-flythrough: %s\n", s.error().message.c_str());
-        return 1;
-    }
-    render::RendererOptions ro;
-    ro.width = opt.width;
-    ro.height = opt.height;
-    ro.shader_dirs = {opt.content_dir / "shaders"};
-    ro.timing = opt.profile_finish ? gpu::TimingMode::Finish : gpu::TimingMode::TimerQuery;
-    ro.hot_reload = opt.window;
-    auto renderer = render::Renderer::create(ro);
-    if (!renderer) {
-        std::fprintf(stderr, "penumbra-flythrough: %s\n", renderer.error().message.c_str());
-        return 1;
-    }
-    shadow::ShadowSystem shadows;
-    shadows.settings().falloff = opt.falloff;
-    shadows.settings().li_mode =
-        opt.li_mode == "mix" ? shadow::LiMode::Mix : shadow::LiMode::PerLight;
-    if (!opt.dump_li.empty()) shadows.settings().li_mode = shadow::LiMode::Both;
-    shadow::WedgeLiPass wedge_pass(shadows);
-    shadow::VolumeLiPass volume_pass(shadows);
-    shadow::ShadowDebugView debug_view(shadows);
-    bool shadowed = opt.method != "none";
-    if (opt.method == "wedges") (*renderer)->set_visibility_pass(&wedge_pass);
-    if (opt.method == "hard") {
-        shadows.settings().build_wedges = false;
-        shadows.settings().build_volumes = true;
-        (*renderer)->set_visibility_pass(&volume_pass);
-    }
-    if (opt.debug_wedges) (*renderer)->add_overlay(&debug_view);
-    if (opt.debug_li) (*renderer)->set_debug_view(render::DebugView::LiBuffer);
-
-    // Per-frame figures of the measured frames, summarised (medians) at the end.
-    std::map<std::string, std::vector<double>> samples;
-    auto median = [](std::vector<double> v) {
-        if (v.empty()) return 0.0;
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    int total = opt.warmup + opt.frames;
-    for (int f = 0; f < total; ++f) {
-        bool alive = (*app)->frame([&](const app::FrameInfo&) {
-            scene::update_world_transforms(reg);
-            skinning.update(reg, (*app)->jobs());
-            auto size = (*app)->context().framebuffer_size();
-            int w = opt.window ? size.x : opt.width, h = opt.window ? size.y : opt.height;
-            auto view = flythrough::scene_camera(reg, *scene, w, h);
-            float near_radius =
-                view.znear * std::sqrt(1.0f + std::pow(std::tan(view.yfov * 0.5f), 2.0f) *
-                                                  (1.0f + float(w * w) / float(h * h)));
-            if (shadowed) shadows.update(reg, (*app)->jobs(), view.position, near_radius);
-            (*renderer)->render(reg, view);
-            if (opt.window) (*renderer)->present(size.x, size.y);
-            if (f < opt.warmup) return;
-            const auto& t = shadows.timings();
-            samples["cpu.skinning_ms"].push_back(skinning.stats().ms);
-            samples["cpu.silhouettes_ms"].push_back(t.silhouette_ms);
-            samples["cpu.wedges_ms"].push_back(t.wedge_ms);
-            samples["cpu.shadow_wall_ms"].push_back(t.wall_ms);
-            samples["cpu.upload_ms"].push_back((*renderer)->stats().upload_ms +
-                                               wedge_pass.upload_ms());
-            samples["count.silhouette_edges"].push_back(t.silhouette_edges);
-            samples["count.wedges"].push_back(t.wedges);
-            samples["count.triangles"].push_back(double((*renderer)->stats().triangles));
-            for (const auto& p : (*renderer)->timer().latest())
-                samples["gpu." + p.name + "_ms (" + p.source + ")"].push_back(p.ms);
-        });
-        if (!alive) break;
-    }
-    glFinish();
-    if (!opt.quiet) {
-        std::printf("%s, %dx%d, method %s, %d frames, renderer: %s\n", opt.scene.string().c_str(),
-                    opt.width, opt.height, opt.method.c_str(), opt.frames,
-                    (*app)->context().renderer_string().c_str());
-        for (const auto& [name, v] : samples)
-            std::printf("  %-40s median %10.3f\n", name.c_str(), median(v));
-    }
-    if (!opt.dump_li.empty()) {
-        size_t lights = (*renderer)->lights().size();
-        if (auto s = dump_li(opt.dump_li, **renderer, lights); !s) {
-            std::fprintf(stderr, "penumbra-flythrough: %s\n", s.error().message.c_str());
-            return 1;
-        }
-        log::info("flythrough", "wrote LI of {} light(s) to {}", lights, opt.dump_li.string());
-    }
-    if (!opt.screenshot.empty()) {
-        if (auto s = write_png(opt.screenshot, (*renderer)->read_color()); !s) {
-            std::fprintf(stderr, "penumbra-flythrough: %s\n", s.error().message.c_str());
-            return 1;
-        }
-    }
-    return 0;
+fs::path env_or(const char* name, const char* fallback) {
+    if (const char* env = std::getenv(name); env && *env) return env;
+    return fallback;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     flythrough::Options opt;
-    opt.content_dir = default_content_dir();
-    CLI::App cli{"penumbra-flythrough: render a scene headless (or in a window) and measure it"};
-    cli.add_option("--scene", opt.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
+    opt.content_dir = env_or("PENUMBRA_CONTENT_DIR", PENUMBRA_CONTENT_DIR);
+    opt.generated_dir = env_or("PENUMBRA_GENERATED_CONTENT_DIR", PENUMBRA_GENERATED_CONTENT_DIR);
+    CLI::App cli{"penumbra-flythrough: render scenes headless (or in a window) along camera paths, "
+                 "measure every frame, write reports.\n"
+                 "Modes: a single run (--scene), a sweep (--sweep PARAM: every method of "
+                 "--methods at each point), the default suite (--suite)."};
+    cli.add_option("--scene", opt.scene,
+                   "glTF 2.0 scene (.gltf or .glb); required for a single run");
     cli.add_option("--camera", opt.camera, "camera node name; framed from bounds when absent")
         ->capture_default_str();
+    cli.add_option("--path", opt.path,
+                   "camera path file (content/paths/*.path); without it the scene camera is used "
+                   "(the suite defaults to content/paths/orbit.path)");
     cli.add_option(
            "--size",
            [&](const std::vector<std::string>& v) {
-               opt.width = std::stoi(v.at(0));
-               opt.height = std::stoi(v.at(1));
-               return opt.width > 0 && opt.height > 0;
+               try {
+                   opt.width = std::stoi(v.at(0));
+                   opt.height = std::stoi(v.at(1));
+               } catch (const std::exception&) {
+                   return false;
+               }
+               return opt.width > 0 && opt.height > 0 && opt.width <= 16384 && opt.height <= 16384;
            },
-           "image width and height in pixels")
+           "image width and height in pixels (default 512 512)")
         ->expected(2)
         ->type_name("W H");
-    cli.add_option("--frames", opt.frames, "frames to render (fixed simulation step each)")
-        ->check(CLI::PositiveNumber)
+    auto* frames =
+        cli.add_option("--frames", opt.frames,
+                       "measured frames (one fixed simulation step each); sweeps and the "
+                       "suite pick their own when absent")
+            ->check(CLI::Range(1, 1000000))
+            ->capture_default_str();
+    auto* warmup = cli.add_option("--warmup", opt.warmup,
+                                  "frames rendered at the path's start before the measured ones")
+                       ->check(CLI::Range(0, 100000));
+    cli.add_option("--repeats", opt.repeats, "run the measured frames this many times")
+        ->check(CLI::Range(1, 1000))
         ->capture_default_str();
-    cli.add_option("--warmup", opt.warmup, "frames rendered before the measured ones")
-        ->check(CLI::NonNegativeNumber);
-    cli.add_option("--dt", opt.dt, "simulation step per frame, seconds")->capture_default_str();
+    cli.add_option("--dt", opt.dt,
+                   "simulation step per frame, seconds (default: the path's duration over the "
+                   "frames, else 1/60)")
+        ->check(CLI::PositiveNumber);
     cli.add_option("--method", opt.method,
                    "shadow method: wedges (penumbra wedges) | hard (stencil shadow volumes from "
-                   "each light's centre) | none")
-        ->check(CLI::IsMember({"wedges", "hard", "none"}))
+                   "each light's centre) | hh:N (Heckbert/Herf, N samples) | pcss | none")
+        ->check([](const std::string& s) {
+            auto m = flythrough::parse_method(s);
+            return m ? std::string() : m.error().message;
+        })
+        ->capture_default_str();
+    cli.add_option("--methods", opt.methods,
+                   "comma-separated methods of sweeps and the suite (unavailable ones are "
+                   "skipped with a warning)")
         ->capture_default_str();
     cli.add_option("--li-mode", opt.li_mode, "mix (255/n single buffer) | per-light")
         ->check(CLI::IsMember({"mix", "per-light"}))
@@ -216,13 +87,48 @@ int main(int argc, char** argv) {
     cli.add_option("--lights", opt.light_count, "use N lights (adds default lights if needed)")
         ->check(CLI::Range(1, 8));
     cli.add_option("--radius", opt.light_radius, "override every light's sphere radius")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0.0f, 1.0e4f));
     cli.add_option("--dump-li", opt.dump_li,
                    "after the last frame write light<k>.png, mix.png (16-bit, 65535 = lit) and "
                    "mask.png into DIR");
     cli.add_option("--screenshot", opt.screenshot, "write the last frame as PNG");
-    cli.add_option("--content", opt.content_dir, "content directory (shaders/)");
+    cli.add_option("--out", opt.out,
+                   "write frames.csv, summary.json and report.html into DIR (sweeps and the suite "
+                   "default to ./flythrough-sweep-PARAM and ./flythrough-suite)");
+    cli.add_option("--sweep", opt.sweep,
+                   "sweep one parameter: triangles (procedural caster, 1k..1M) | lights (1..8) | "
+                   "resolution (square) | radius")
+        ->check(CLI::IsMember({"triangles", "lights", "resolution", "radius"}));
+    cli.add_option("--values", opt.sweep_values, "the sweep's values (default per parameter)")
+        ->delimiter(',');
+    cli.add_flag("--suite", opt.suite,
+                 "the default suite: every generated paper scene and the crowd along "
+                 "content/paths/orbit.path, every method of --methods");
+    cli.add_option("--ref-frames", opt.ref_frames,
+                   "sweeps and the suite: measured frames of hh:N runs (after at most one warm-up; "
+                   "each frame renders N hard shadows per light)")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    cli.add_flag("--quick", opt.quick, "sweeps and the suite: a few frames per run (smoke test)");
+    cli.add_option("--content", opt.content_dir, "content directory (shaders/, paths/)");
+    cli.add_option("--generated", opt.generated_dir,
+                   "generated scenes directory (<build>/content) for the suite and sweeps");
+    cli.add_option(
+           "--gpu-timing",
+           [&](const std::vector<std::string>& v) {
+               if (v.at(0) == "finish")
+                   opt.profile_finish = true;
+               else if (v.at(0) == "timer-query")
+                   opt.profile_finish = false;
+               else
+                   return false;
+               return true;
+           },
+           "finish (glFinish around each pass, CPU clock: right on llvmpipe; default) | "
+           "timer-query (GL_TIME_ELAPSED: right on a real GPU)")
+        ->type_name("MODE");
     cli.add_flag("--window", opt.window, "open a window instead of rendering headless");
+    cli.add_flag("!--no-progress", opt.progress, "no progress bar (it shows only on a terminal)");
     cli.add_flag("--falloff", opt.falloff, "use s' = 3s^2 - 2s^3");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");
     cli.add_flag("--verbose", opt.verbose, "log debug messages too");
@@ -233,7 +139,20 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return cli.exit(e);
     }
+    opt.frames_given = frames->count() > 0;
+    opt.warmup_given = warmup->count() > 0;
     if (opt.quiet) log::set_level(log::Level::Warn);
     if (opt.verbose) log::set_level(log::Level::Debug);
-    return run(opt);
+    if (opt.suite && !opt.sweep.empty()) {
+        std::fprintf(stderr, "penumbra-flythrough: --suite and --sweep are separate modes\n");
+        return 1;
+    }
+    if (opt.suite) return flythrough::run_suite(opt);
+    if (!opt.sweep.empty()) return flythrough::run_sweep(opt);
+    if (opt.scene.empty()) {
+        std::fprintf(stderr, "penumbra-flythrough: --scene is required (or --suite, --sweep); "
+                             "see --help\n");
+        return 1;
+    }
+    return flythrough::run_single(opt);
 }

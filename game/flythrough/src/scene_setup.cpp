@@ -10,30 +10,13 @@
 
 namespace penumbra::flythrough {
 
-Result<LoadedScene> load_scene(ecs::Registry& reg, const std::filesystem::path& file,
-                               const std::string& camera_name, const SceneOverrides& ov) {
-    assets::LoadReport report;
-    auto model = assets::load_gltf(file, {}, &report);
-    if (!model) return model.error();
-    LoadedScene s;
-    s.model = std::make_shared<const assets::Model>(std::move(*model));
-    s.instance = scene::instantiate(reg, s.model);
-    scene::update_world_transforms(reg);
-    s.camera = scene::find_camera(reg, camera_name);
-    if (s.camera) {
-        const auto& cam = reg.get<scene::CameraComponent>(*s.camera).camera;
-        s.camera_params = {cam.yfov, cam.znear};
-    } else {
-        log::info("flythrough", "{}: no camera named '{}': framing the scene from its bounds",
-                  file.string(), camera_name);
-    }
-
+void apply_light_overrides(ecs::Registry& reg, const std::string& what, const SceneOverrides& ov) {
     auto lights = scene::lights_in_order(reg);
     scene::Aabb bounds = scene::scene_bounds(reg);
     int want = ov.light_count.value_or(std::max<int>(1, int(lights.size())));
     want = std::clamp(want, 1, int(limits::kMaxLights));
     if (lights.empty())
-        log::info("flythrough", "{}: no lights: adding a default spherical light", file.string());
+        log::info("flythrough", "{}: no lights: adding a default spherical light", what);
     // Default lights above the scene, spread around its centre.
     for (int i = int(lights.size()); i < want; ++i) {
         ecs::Entity e = reg.create();
@@ -54,6 +37,40 @@ Result<LoadedScene> load_scene(ecs::Registry& reg, const std::filesystem::path& 
         if (int(i) >= want) l.enabled = false;
         if (ov.light_radius) l.radius = *ov.light_radius;
     }
+}
+
+Result<LoadedScene> load_procedural(ecs::Registry& reg, const ProceduralScene& desc,
+                                    const SceneOverrides& ov) {
+    LoadedScene s;
+    s.procedural_triangles = build_procedural_scene(reg, desc);
+    s.camera = scene::find_camera(reg, "main");
+    if (s.camera) {
+        const auto& cam = reg.get<scene::CameraComponent>(*s.camera).camera;
+        s.camera_params = {cam.yfov, cam.znear};
+    }
+    apply_light_overrides(reg, "procedural scene", ov);
+    return s;
+}
+
+Result<LoadedScene> load_scene(ecs::Registry& reg, const std::filesystem::path& file,
+                               const std::string& camera_name, const SceneOverrides& ov) {
+    assets::LoadReport report;
+    auto model = assets::load_gltf(file, {}, &report);
+    if (!model) return model.error();
+    LoadedScene s;
+    s.model = std::make_shared<const assets::Model>(std::move(*model));
+    s.instance = scene::instantiate(reg, s.model);
+    scene::update_world_transforms(reg);
+    s.camera = scene::find_camera(reg, camera_name);
+    if (s.camera) {
+        const auto& cam = reg.get<scene::CameraComponent>(*s.camera).camera;
+        s.camera_params = {cam.yfov, cam.znear};
+    } else {
+        log::info("flythrough", "{}: no camera named '{}': framing the scene from its bounds",
+                  file.string(), camera_name);
+    }
+
+    apply_light_overrides(reg, file.string(), ov);
     return s;
 }
 

@@ -197,11 +197,13 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
         if (cap_next[v] != 0xff) start = uint8_t(v);
     PolyHull::Face cap;
     cap.face = WedgeFace::Far;
-    for (uint8_t v = start; cap.count <= cap_edges; v = cap_next[v]) {
-        if (v == 0xff) return false;
+    // Walk the loop; it must close after exactly cap_edges steps (<= kMaxFaceVertices, above).
+    uint8_t v = start;
+    do {
+        if (v == 0xff || cap.count == cap_edges) return false;
         cap.v[cap.count++] = v;
-        if (cap_next[v] == start) break;
-    }
+        v = cap_next[v];
+    } while (v != start);
     if (cap.count != cap_edges) return false;
     out.faces[out.face_count++] = cap;
     p = out;

@@ -298,10 +298,12 @@ bool build_cone_hull(const Wedge& w, WedgeHull& hull) {
     int order[4] = {0, 1, 2, 3};
     std::sort(order, order + count, [&](int x, int y) { return ang[x] < ang[y]; });
 
+    // Indices come from the builder (it merges coincident rays): never assume them.
     HullBuilder hb{hull};
-    hb.vertex(apex, 1.0);
+    const uint8_t apex_index = hb.vertex(apex, 1.0);
+    uint8_t ray_index[4];
     for (int q = 0; q < count; ++q)
-        hb.vertex(rays[order[q]].d, 0.0);
+        ray_index[q] = hb.vertex(rays[order[q]].d, 0.0);
     // Side faces (apex, r_q, r_q+1): wound so their normal agrees with the plane's.
     for (int q = 0; q < count; ++q) {
         const Ray& r0 = rays[order[q]];
@@ -310,19 +312,19 @@ bool build_cone_hull(const Wedge& w, WedgeHull& hull) {
         for (int a : {r0.i, r0.j})
             if (a == r1.i || a == r1.j) shared = a;
         if (shared < 0) return false;
-        uint8_t i0 = uint8_t(1 + q), i1 = uint8_t(1 + (q + 1) % count);
+        const uint8_t i0 = ray_index[q], i1 = ray_index[(q + 1) % count];
         dvec3 nrm = glm::cross(r0.d, r1.d);
         if (glm::dot(nrm, dvec3(pl[shared])) >= 0.0)
-            hb.face({0, i0, i1}, face_of[shared]);
+            hb.face({apex_index, i0, i1}, face_of[shared]);
         else
-            hb.face({0, i1, i0}, face_of[shared]);
+            hb.face({apex_index, i1, i0}, face_of[shared]);
     }
     // The far face's outward normal is +axis: the rays, sorted counter-clockwise around the
     // axis, are already counter-clockwise seen from outside.
     if (count == 3)
-        hb.face({1, 2, 3}, WedgeFace::Far);
+        hb.face({ray_index[0], ray_index[1], ray_index[2]}, WedgeFace::Far);
     else
-        hb.face({1, 2, 3, 4}, WedgeFace::Far);
+        hb.face({ray_index[0], ray_index[1], ray_index[2], ray_index[3]}, WedgeFace::Far);
     return true;
 }
 
@@ -389,44 +391,44 @@ bool build_wedge_hull(const Wedge& w, WedgeHull& hull) {
         if (glm::dot(guard, g) > 0.0f) g = -g;
     }
 
+    // Indices come from the builder (it merges coincident vertices, e.g. X_f = X_b when both
+    // crossings meet at one point): never assume them.
     HullBuilderF hb{hull};
-    hb.vertex(A, 1.0f);
-    hb.vertex(B, 1.0f);
+    const uint8_t a = hb.vertex(A, 1.0f);
+    const uint8_t b = hb.vertex(B, 1.0f);
     if (!hull.crossed_front && !hull.crossed_back) {
         const uint8_t C = hb.vertex(d_af, 0.0f), D = hb.vertex(d_bf, 0.0f);
         const uint8_t E = hb.vertex(d_ab, 0.0f), F = hb.vertex(d_bb, 0.0f);
-        hb.face({0, C, D, 1}, WedgeFace::Front);
-        hb.face({0, 1, F, E}, WedgeFace::Back);
-        hb.face({0, E, C}, WedgeFace::Left);
-        hb.face({1, D, F}, WedgeFace::Right);
+        hb.face({a, C, D, b}, WedgeFace::Front);
+        hb.face({a, b, F, E}, WedgeFace::Back);
+        hb.face({a, E, C}, WedgeFace::Left);
+        hb.face({b, D, F}, WedgeFace::Right);
         hb.face({C, E, F, D}, WedgeFace::Far);
     } else if (hull.crossed_front && !hull.crossed_back) {
-        hb.vertex(A + (-ra / glm::dot(nr, d_af)) * d_af, 1.0f); // 2: X_f
-        hb.vertex(d_ab, 0.0f);                                  // 3 E
-        hb.vertex(d_bb, 0.0f);                                  // 4 F
-        hb.vertex(g, 0.0f);                                     // 5 G
-        hb.face({0, 2, 1}, WedgeFace::Front);
-        hb.face({0, 1, 4, 3}, WedgeFace::Back);
-        hb.face({0, 3, 5, 2}, WedgeFace::Left);
-        hb.face({1, 2, 5, 4}, WedgeFace::Right);
-        hb.face({5, 3, 4}, WedgeFace::Far);
+        const uint8_t X = hb.vertex(A + (-ra / glm::dot(nr, d_af)) * d_af, 1.0f); // X_f
+        const uint8_t E = hb.vertex(d_ab, 0.0f), F = hb.vertex(d_bb, 0.0f);
+        const uint8_t G = hb.vertex(g, 0.0f);
+        hb.face({a, X, b}, WedgeFace::Front);
+        hb.face({a, b, F, E}, WedgeFace::Back);
+        hb.face({a, E, G, X}, WedgeFace::Left);
+        hb.face({b, X, G, F}, WedgeFace::Right);
+        hb.face({G, E, F}, WedgeFace::Far);
     } else if (!hull.crossed_front && hull.crossed_back) {
-        hb.vertex(A + (-ra / glm::dot(nr, d_ab)) * d_ab, 1.0f); // 2: X_b
-        hb.vertex(d_af, 0.0f);                                  // 3 C
-        hb.vertex(d_bf, 0.0f);                                  // 4 D
-        hb.vertex(g, 0.0f);                                     // 5 G
-        hb.face({0, 3, 4, 1}, WedgeFace::Front);
-        hb.face({0, 1, 2}, WedgeFace::Back);
-        hb.face({0, 2, 5, 3}, WedgeFace::Left);
-        hb.face({1, 4, 5, 2}, WedgeFace::Right);
-        hb.face({3, 5, 4}, WedgeFace::Far);
+        const uint8_t X = hb.vertex(A + (-ra / glm::dot(nr, d_ab)) * d_ab, 1.0f); // X_b
+        const uint8_t C = hb.vertex(d_af, 0.0f), D = hb.vertex(d_bf, 0.0f);
+        const uint8_t G = hb.vertex(g, 0.0f);
+        hb.face({a, C, D, b}, WedgeFace::Front);
+        hb.face({a, b, X}, WedgeFace::Back);
+        hb.face({a, X, G, C}, WedgeFace::Left);
+        hb.face({b, D, G, X}, WedgeFace::Right);
+        hb.face({C, G, D}, WedgeFace::Far);
     } else {
-        hb.vertex(A + (-ra / glm::dot(nr, d_af)) * d_af, 1.0f); // 2: X_f
-        hb.vertex(A + (-ra / glm::dot(nr, d_ab)) * d_ab, 1.0f); // 3: X_b
-        hb.face({0, 2, 1}, WedgeFace::Front);
-        hb.face({0, 1, 3}, WedgeFace::Back);
-        hb.face({0, 3, 2}, WedgeFace::Left);
-        hb.face({1, 2, 3}, WedgeFace::Right);
+        const uint8_t Xf = hb.vertex(A + (-ra / glm::dot(nr, d_af)) * d_af, 1.0f);
+        const uint8_t Xb = hb.vertex(A + (-ra / glm::dot(nr, d_ab)) * d_ab, 1.0f);
+        hb.face({a, Xf, b}, WedgeFace::Front);
+        hb.face({a, b, Xb}, WedgeFace::Back);
+        hb.face({a, Xb, Xf}, WedgeFace::Left);
+        hb.face({b, Xf, Xb}, WedgeFace::Right);
     }
     for (uint32_t i = 0; i < hull.vertex_count; ++i)
         if (!finite(hull.vertices[i])) return false;

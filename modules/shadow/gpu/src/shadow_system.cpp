@@ -196,7 +196,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
 
     if (!settings_.enabled || lights.empty()) {
         for (const auto& l : lights)
-            frame_.lights.push_back({l});
+            frame_.lights.emplace_back().light = l;
         timings_.wall_ms = wall.elapsed_ms();
         return;
     }

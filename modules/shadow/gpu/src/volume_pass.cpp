@@ -2,7 +2,6 @@
 
 #include "stencil_volume.hpp"
 
-#include "penumbra/shadow/point_volume.hpp"
 
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
@@ -34,17 +33,10 @@ void VolumeLiPass::execute(render::FrameContext& ctx) {
     const ShadowSettings& st = system_.settings();
     bool new_store = false;
     if (!f.volume_vertices.empty()) {
-        // ShadowSystem's volumes wind their side quads the same way round as the near cap
-        // (a -> b, like the light-facing triangle) where a closed surface needs the opposite:
-        // "count == 0" cannot see the sign, so this showed only where a ray behind the receiver
-        // enters through a side and leaves through the far cap (the stray regions at the bottom
-        // of the view, issue 4 item 5). Orient them against the caps here; a soup that is
-        // already right comes back unchanged (point_volume.hpp).
-        oriented_.assign(f.volume_vertices.begin(), f.volume_vertices.end());
-        for (const LightShadowRange& r : f.lights)
-            orient_volume_sides(std::span(oriented_).subspan(r.volume_first, r.volume_count));
-        new_store = vertices_.ensure_capacity(oriented_.size() * sizeof(glm::vec4));
-        vertices_.update(0, std::span<const glm::vec4>(oriented_));
+        // ShadowSystem's volumes are closed and wound outwards (its build_volume; a test checks
+        // them with orient_volume_sides, which must find nothing to flip).
+        new_store = vertices_.ensure_capacity(f.volume_vertices.size() * sizeof(glm::vec4));
+        vertices_.update(0, std::span<const glm::vec4>(f.volume_vertices));
     }
     if (!vao_ || new_store) {
         vao_ = gpu::VertexArray::create();

@@ -1,8 +1,8 @@
 // Hard stencil shadow volumes [§3] from each light's centre, as a method of their own and as the
 // reference the radius-0 wedges must equal. Z-fail with both caps (Everitt & Kilgard): back faces
 // increment and front faces decrement where they fail the depth test, which is correct wherever
-// the camera is, and the infinite far plane keeps the far cap. The side quads are oriented
-// against the caps on upload (orient_volume_sides): ShadowSystem's come reversed. A pixel is lit
+// the camera is, and the infinite far plane keeps the far cap. ShadowSystem builds the volumes
+// closed and wound outwards (side quads against their caps; tested). A pixel is lit
 // for light k when its count is 0. Results go to the same LI layers the wedges use (255 lit, 0
 // shadowed; the mix layer sums 255/n per lit light), so the shading pass does not know which method
 // ran.
@@ -29,7 +29,6 @@ private:
     bool failed_ = false;
     gpu::Buffer vertices_;
     gpu::VertexArray vao_, empty_vao_;
-    std::vector<glm::vec4> oriented_; // this frame's volumes, sides oriented against the caps
 };
 
 } // namespace penumbra::shadow

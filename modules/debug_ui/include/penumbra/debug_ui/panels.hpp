@@ -1,0 +1,64 @@
+// Reusable debug panels over plain data: frame times (fps, a graph), per-pass CPU and GPU
+// timings, shader compile errors, and the shadow switches. They take plain structs, not the
+// modules' classes, so any runner can feed them (the sample game maps them onto ShadowSystem,
+// Renderer and ShadowDebugView). Call between DebugUi::begin_frame() and end_frame().
+#pragma once
+
+#include "penumbra/gpu/pass_timer.hpp"
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace penumbra::debug_ui {
+
+// A ring of the last N frame times in milliseconds.
+class FrameHistory {
+public:
+    static constexpr size_t kSize = 240;
+    void push(double ms);
+    size_t size() const { return count_; }
+    // Oldest first, for graphs.
+    std::vector<float> ordered() const;
+    double mean_ms() const;
+    double max_ms() const;
+    double last_ms() const { return count_ ? ring_[(head_ + kSize - 1) % kSize] : 0.0; }
+
+private:
+    std::array<float, kSize> ring_{};
+    size_t head_ = 0, count_ = 0;
+};
+
+struct CpuTime {
+    std::string name;
+    double ms = 0.0;
+};
+
+// fps, a frame-time graph (ms, oldest left), mean and worst of the window.
+void frame_stats_panel(const FrameHistory& frames);
+// A table of CPU stages and GPU passes (with how each GPU figure was measured).
+void pass_times_panel(std::span<const CpuTime> cpu, std::span<const gpu::PassTime> gpu);
+// Compile/link errors of the shaders that failed to hot reload (the old program keeps running).
+// Shows nothing when `errors` is empty. Returns true when the user asked to reload all.
+bool shader_errors_panel(std::span<const std::string> errors, bool watching);
+
+enum class ShadowMethod : int { Wedges = 0, Hard = 1, None = 2 };
+enum class LiModeChoice : int { PerLight = 0, Mix = 1 };
+
+// The switches DESIGN asks for; a panel edits them, the caller applies them.
+struct ShadowControls {
+    ShadowMethod method = ShadowMethod::Wedges;
+    LiModeChoice li_mode = LiModeChoice::PerLight;
+    bool falloff = false;         // s' = 3s^2 - 2s^3 [§4.2]
+    bool wedge_wireframe = false; // ShadowDebugView
+    bool silhouettes = false;
+    float radius_scale = 1.0f; // multiplies every light's radius
+    int light_count = 3;
+    int max_lights = 4;
+    int min_lights = 1;
+};
+// Returns true when something changed.
+bool shadow_controls_panel(ShadowControls& c);
+
+} // namespace penumbra::debug_ui

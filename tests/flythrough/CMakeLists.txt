@@ -1,0 +1,13 @@
+# Tests of penumbra-flythrough (game/flythrough): statistics, the method parser, the output
+# writers, a short session along a path (headless GL) and the command line end to end.
+penumbra_test(flythrough
+  SOURCES test_stats.cpp test_methods.cpp test_outputs.cpp test_session.cpp test_cli.cpp
+  DEPS penumbra_flythrough_lib nlohmann_json::nlohmann_json
+  LABELS gl)
+target_compile_definitions(test_flythrough PRIVATE
+  PENUMBRA_FLYTHROUGH_EXE="$<TARGET_FILE:penumbra-flythrough>"
+  PENUMBRA_GENERATED_CONTENT_DIR="${PENUMBRA_GENERATED_CONTENT_DIR}")
+add_dependencies(test_flythrough penumbra-flythrough)
+if(TARGET penumbra_content)
+  add_dependencies(test_flythrough penumbra_content) # the CLI tests use generated scenes
+endif()

@@ -1,0 +1,18 @@
+# The sample game (game/sample): its rules with a scripted host, the level and replay formats,
+# headless replays of the real executable, and a real window driven by xdotool under Xvfb.
+penumbra_test(game
+  SOURCES test_logic.cpp test_level_replay.cpp test_headless.cpp
+  DEPS penumbra::game_host penumbra::game_logic nlohmann_json::nlohmann_json
+  LABELS game)
+get_property(_content_dir GLOBAL PROPERTY PENUMBRA_GENERATED_CONTENT_DIR)
+target_compile_definitions(test_game PRIVATE
+  PENUMBRA_GAME_EXE="$<TARGET_FILE:penumbra-game>"
+  PENUMBRA_GAME_CONTENT="${_content_dir}")
+add_dependencies(test_game penumbra-game)
+
+# Exit code 77 = skipped (no xvfb-run or xdotool).
+add_test(NAME GameXvfb.drive_window
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_drive.sh" "$<TARGET_FILE:penumbra-game>"
+          "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
+set_tests_properties(GameXvfb.drive_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
+  LABELS "game;xvfb")
