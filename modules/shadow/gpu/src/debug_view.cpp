@@ -26,8 +26,8 @@ void ShadowDebugView::execute(render::FrameContext& ctx) {
         auto add_range = [&](uint32_t begin, uint32_t count) {
             for (uint32_t i = begin; i + 2 < begin + count; i += 3)
                 for (int e = 0; e < 3; ++e) {
-                    scratch_.push_back(f.vertices[i + uint32_t(e)].position);
-                    scratch_.push_back(f.vertices[i + uint32_t((e + 1) % 3)].position);
+                    scratch_.push_back(f.vertices[f.indices[i + uint32_t(e)]].position);
+                    scratch_.push_back(f.vertices[f.indices[i + uint32_t((e + 1) % 3)]].position);
                 }
         };
         if (options_.wedges) {

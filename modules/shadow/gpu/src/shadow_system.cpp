@@ -131,6 +131,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
     timings_ = {};
     frame_.wedges.clear();
     frame_.vertices.clear();
+    frame_.indices.clear();
     frame_.lights.clear();
     frame_.volume_vertices.clear();
     frame_.silhouette_lines.clear();
@@ -282,29 +283,36 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
         // The clear value: the camera's hard shadow-volume count (li_eval.hpp); each pixel adds
         // its wedges' quad crossings and corrections.
         range.eye_li = li::li_clear_value(caps);
-        // Far hulls first, then near ones; vertex wedge indices become global.
-        for (int pass = 0; pass < 2; ++pass) {
-            uint32_t first = uint32_t(frame_.vertices.size());
+        // Every hull vertex once, its wedge index made global; then the triangles, far hulls
+        // first, then near ones.
+        std::vector<uint32_t>& vertex_base = vertex_base_;
+        vertex_base.assign(active.size(), 0);
+        {
             uint32_t base = range.wedge_first;
             for (size_t c = 0; c < active.size(); ++c) {
                 const PairWork& w = *pairs_[l * active.size() + c];
-                // Hulls come indexed; the LI pass draws them as plain triangles with global
-                // wedge indices (vertices are shared only within one wedge's hull).
-                const auto& hv = w.out.hull_vertices;
-                const auto& hi = w.out.hull_indices;
-                for (size_t t = 0; t + 2 < hi.size(); t += 3) {
-                    uint32_t wedge = hv[hi[t]].wedge;
-                    uint32_t local = base + wedge - range.wedge_first; // index in this light
-                    if (near_flags[local] != pass) continue;
-                    for (int k = 0; k < 3; ++k) {
-                        GpuWedgeVertex g = hv[hi[t + size_t(k)]];
-                        g.wedge = base + wedge;
-                        frame_.vertices.push_back(g);
-                    }
+                vertex_base[c] = uint32_t(frame_.vertices.size());
+                for (GpuWedgeVertex g : w.out.hull_vertices) {
+                    g.wedge += base;
+                    frame_.vertices.push_back(g);
                 }
                 base += uint32_t(w.out.gpu_wedges.size());
             }
-            uint32_t count = uint32_t(frame_.vertices.size()) - first;
+        }
+        for (int pass = 0; pass < 2; ++pass) {
+            const uint32_t first = uint32_t(frame_.indices.size());
+            for (size_t c = 0; c < active.size(); ++c) {
+                const PairWork& w = *pairs_[l * active.size() + c];
+                const auto& hi = w.out.hull_indices;
+                const uint32_t vb = vertex_base[c];
+                for (size_t t = 0; t + 2 < hi.size(); t += 3) {
+                    const uint32_t wedge = frame_.vertices[vb + hi[t]].wedge; // global
+                    if (near_flags[wedge - range.wedge_first] != pass) continue;
+                    frame_.indices.insert(frame_.indices.end(),
+                                          {vb + hi[t], vb + hi[t + 1], vb + hi[t + 2]});
+                }
+            }
+            const uint32_t count = uint32_t(frame_.indices.size()) - first;
             (pass == 0 ? range.far_first : range.near_first) = first;
             (pass == 0 ? range.far_count : range.near_count) = count;
         }

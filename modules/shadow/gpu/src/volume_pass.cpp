@@ -2,7 +2,6 @@
 
 #include "stencil_volume.hpp"
 
-
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
 

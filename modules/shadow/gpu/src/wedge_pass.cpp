@@ -33,14 +33,16 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
         glDepthFunc(GL_GREATER);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
-        glDrawArrays(GL_TRIANGLES, GLint(r.far_first), GLsizei(r.far_count));
+        glDrawElements(GL_TRIANGLES, GLsizei(r.far_count), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(size_t(r.far_first) * sizeof(uint32_t)));
     }
     if (r.near_count) {
         // Back faces, no depth test: one fragment per pixel whose ray leaves the hull.
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
-        glDrawArrays(GL_TRIANGLES, GLint(r.near_first), GLsizei(r.near_count));
+        glDrawElements(GL_TRIANGLES, GLsizei(r.near_count), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(size_t(r.near_first) * sizeof(uint32_t)));
     }
 }
 
@@ -65,11 +67,16 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
         new_store = vertices_.ensure_capacity(f.vertices.size() * sizeof(GpuWedgeVertex));
         vertices_.update(0, std::span<const GpuWedgeVertex>(f.vertices));
     }
+    if (!f.indices.empty()) {
+        new_store |= indices_.ensure_capacity(f.indices.size() * sizeof(uint32_t));
+        indices_.update(0, std::span<const uint32_t>(f.indices));
+    }
     if (!vao_ || new_store) {
         vao_ = gpu::VertexArray::create();
         vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
         vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
         if (vertices_) vao_.vertex_buffer(0, vertices_, 0, sizeof(GpuWedgeVertex));
+        if (indices_) vao_.index_buffer(indices_);
     }
     upload_ms_ = upload.elapsed_ms();
 

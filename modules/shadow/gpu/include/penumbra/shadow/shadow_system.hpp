@@ -42,8 +42,8 @@ struct ShadowSettings {
 struct LightShadowRange {
     ShadowLight light;
     uint32_t wedge_first = 0, wedge_count = 0;
-    uint32_t far_first = 0, far_count = 0;       // vertices: hulls rasterized front faces, z-tested
-    uint32_t near_first = 0, near_count = 0;     // vertices: hulls near the camera, back faces
+    uint32_t far_first = 0, far_count = 0;       // indices: hulls rasterized front faces, z-tested
+    uint32_t near_first = 0, near_count = 0;     // indices: hulls near the camera, back faces
     uint32_t volume_first = 0, volume_count = 0; // hard shadow volume triangles (z-fail, capped)
     float eye_li = 1.0f; // LI at the camera (unclamped), the LI buffer's clear value
     WedgeStats stats;
@@ -52,7 +52,10 @@ struct LightShadowRange {
 
 struct FrameShadows {
     std::vector<GpuWedge> wedges;         // every light's, concatenated
-    std::vector<GpuWedgeVertex> vertices; // hull triangles, wedge indices global
+    std::vector<GpuWedgeVertex> vertices; // hull vertices, each wedge's own, wedge indices global
+    // Hull triangles into `vertices`, three per triangle. Indexed, so the LI pass shades each
+    // hull vertex once (its vertex shader fetches the wedge for the fragments: the costly part).
+    std::vector<uint32_t> indices;
     std::vector<LightShadowRange> lights; // in file order
     // Hard shadow volumes: silhouette quads extruded to infinity (w = 0) plus both caps, wound
     // counter-clockwise seen from outside the volume (Everitt & Kilgard z-fail).
@@ -98,6 +101,7 @@ private:
     FrameShadows frame_;
     ShadowTimings timings_;
     std::vector<uint8_t> near_flags_; // per-frame scratch, kept so a steady frame allocates nothing
+    std::vector<uint32_t> vertex_base_;
 };
 
 } // namespace penumbra::shadow

@@ -38,7 +38,7 @@ private:
     const ShadowSystem& system_;
     gpu::ProgramHandle program_;
     bool program_failed_ = false;
-    gpu::Buffer wedges_, vertices_;
+    gpu::Buffer wedges_, vertices_, indices_;
     gpu::VertexArray vao_;
     gpu::Texture depth_copy_;
     gpu::Framebuffer copy_fbo_;
