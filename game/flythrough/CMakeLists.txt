@@ -21,3 +21,11 @@ target_link_libraries(penumbra-flythrough PRIVATE penumbra_flythrough_lib CLI11:
 target_compile_definitions(penumbra-flythrough PRIVATE
   PENUMBRA_CONTENT_DIR="${PENUMBRA_CONTENT_DIR}"
   PENUMBRA_GENERATED_CONTENT_DIR="${PENUMBRA_GENERATED_CONTENT_DIR}")
+
+# penumbra-soak: long headless runs with shader reloads (issue 9); ctest runs a short one.
+add_executable(penumbra-soak src/soak_main.cpp)
+target_link_libraries(penumbra-soak PRIVATE penumbra_flythrough_lib CLI11::CLI11)
+target_compile_definitions(penumbra-soak PRIVATE
+  PENUMBRA_CONTENT_DIR="${PENUMBRA_CONTENT_DIR}"
+  PENUMBRA_GENERATED_CONTENT_DIR="${PENUMBRA_GENERATED_CONTENT_DIR}")
+add_dependencies(penumbra-soak penumbra_content)

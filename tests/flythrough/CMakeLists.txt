@@ -11,3 +11,10 @@ add_dependencies(test_flythrough penumbra-flythrough)
 if(TARGET penumbra_content)
   add_dependencies(test_flythrough penumbra_content) # the CLI tests use generated scenes
 endif()
+
+# A short soak (issue 9): 300 frames with every shader reloaded every 50; memory and GL errors
+# checked by the tool itself, frame-time growth only reported (no timing verdicts in tests). The
+# 20,000-frame run is manual: see the tool's header.
+add_test(NAME Soak.ShortRunWithShaderReloads
+  COMMAND penumbra-soak --frames 300 --block 100 --reload-every 50 --size 96 --no-time-check)
+set_tests_properties(Soak.ShortRunWithShaderReloads PROPERTIES LABELS "gl;flythrough" TIMEOUT 300)

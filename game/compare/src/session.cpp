@@ -70,7 +70,11 @@ Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) 
     bool uses_system = false;
     auto& st = shadows_.settings();
     st.wedges.corner_wedges = cfg.corner_wedges;
-    if (m == "wedges") {
+    st.falloff = false;
+    if (m == "wedges" || m == "wedges:falloff") {
+        // wedges:falloff: s' = 3s^2 - 2s^3 [§4.2], closer to the circular segment of a straight
+        // edge than the linear s (tests/shadow/test_analytic.cpp: mean 0.025 instead of 0.037).
+        st.falloff = m == "wedges:falloff";
         st.build_wedges = true, st.build_volumes = false, uses_system = true;
         pass = std::make_unique<shadow::WedgeLiPass>(shadows_);
     } else if (m == "hard") {
@@ -87,8 +91,8 @@ Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) 
     } else if (m == "pcss") {
         pass = std::make_unique<shadow::PcssLiPass>(cfg.pcss);
     } else {
-        return Error::make(Errc::InvalidArgument, "unknown method '{}' (wedges, hard, hh:N, pcss)",
-                           m);
+        return Error::make(Errc::InvalidArgument,
+                           "unknown method '{}' (wedges, wedges:falloff, hard, hh:N, pcss)", m);
     }
     auto& reg = app_->registry();
     const float near_radius = view_.znear * 2.0f;
