@@ -1,0 +1,277 @@
+// Robustness scenes (issue 9): each renders the penumbra wedges and the in-engine reference
+// (Heckbert/Herf, hh_pass.hpp) of the same view and checks that the wedges' LI is finite, that
+// its mean error over the receivers is small and that no region is grossly wrong (a light leak or
+// a missing shadow shows as many pixels off by more than half the light). The scenes are the
+// render fixture (ground, box, sphere) changed per case: camera inside an umbra and inside a
+// penumbra (the near plane crosses wedges there), a light inside a caster, open and non-manifold
+// casters, very large and very small scales, a light moving through a caster, 8 overlapping
+// lights.
+#include "../render/scene_fixture.hpp"
+#include "gpu/gl_fixture.hpp"
+
+#include "penumbra/core/jobs.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/render/renderer.hpp"
+#include "penumbra/scene/components.hpp"
+#include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/hh_pass.hpp"
+#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/wedge_pass.hpp"
+#include "testing/paths.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+using namespace penumbra;
+
+namespace {
+
+constexpr int kW = 128, kH = 96;
+
+struct Scenario {
+    std::string name;
+    std::shared_ptr<assets::Model> model;
+    glm::vec3 eye, target;
+    float znear = 0.05f;
+    uint32_t hh_samples = 256;
+    double max_mae = 0.02;    // mean |wedges - reference| over receiver pixels, per light
+    double max_gross = 0.01;  // share of receiver pixels off by more than 0.5
+    bool expect_dark = false; // a light inside a caster: (almost) nothing is lit
+};
+
+struct Outcome {
+    double mae = 0.0, gross = 0.0, lit = 0.0;
+    bool finite = true;
+    int receivers = 0;
+};
+
+class RobustnessTest : public test::GlTest {
+protected:
+    // Wedges and the reference of one view, light by light.
+    std::vector<Outcome> run(const Scenario& s) {
+        ecs::Registry reg;
+        scene::instantiate(reg, s.model);
+        scene::update_world_transforms(reg);
+        render::RendererOptions o;
+        o.width = kW, o.height = kH;
+        o.shader_dirs = {test::content_dir() / "shaders"};
+        o.hot_reload = false;
+        auto r = render::Renderer::create(o);
+        EXPECT_TRUE(r) << (r ? "" : r.error().message);
+        if (!r) return {};
+        const scene::CameraView view = scene::look_at(s.eye, s.target, {0.9f, s.znear}, kW, kH);
+        shadow::ShadowSystem shadows;
+        shadows.settings().li_mode = shadow::LiMode::PerLight;
+        shadow::WedgeLiPass wedges(shadows);
+        shadow::HeckbertHerfPass hh({.samples = s.hh_samples, .li_mode = shadow::LiMode::PerLight});
+        const float near_radius = s.znear * 2.0f;
+        shadows.update(reg, jobs_, view.position, near_radius);
+        const size_t lights = shadows.frame().lights.size();
+        (*r)->set_visibility_pass(&wedges);
+        (*r)->render(reg, view);
+        std::vector<std::vector<float>> w;
+        for (size_t k = 0; k < lights; ++k)
+            w.push_back((*r)->read_li(int(k)));
+        const auto depth = (*r)->read_depth();
+        (*r)->set_visibility_pass(&hh);
+        (*r)->render(reg, view);
+        std::vector<Outcome> out(lights);
+        for (size_t k = 0; k < lights; ++k) {
+            const auto ref = (*r)->read_li(int(k));
+            Outcome& oc = out[k];
+            for (size_t i = 0; i < ref.size(); ++i) {
+                if (depth[i] <= 0.0f) continue;
+                if (!std::isfinite(w[k][i])) oc.finite = false;
+                const double a = std::clamp(double(w[k][i]) / 255.0, 0.0, 1.0);
+                const double b = std::clamp(double(ref[i]) / 255.0, 0.0, 1.0);
+                oc.mae += std::abs(a - b);
+                oc.gross += std::abs(a - b) > 0.5;
+                oc.lit += a;
+                ++oc.receivers;
+            }
+            if (oc.receivers)
+                oc.mae /= oc.receivers, oc.gross /= oc.receivers, oc.lit /= oc.receivers;
+        }
+        return out;
+    }
+
+    void check(const Scenario& s) {
+        const auto out = run(s);
+        ASSERT_FALSE(out.empty()) << s.name;
+        for (size_t k = 0; k < out.size(); ++k) {
+            const Outcome& o = out[k];
+            std::printf("[ robustness ] %-28s light %zu: %5d px, MAE %.4f, off > 0.5: %.2f%%, "
+                        "lit %.2f\n",
+                        s.name.c_str(), k, o.receivers, o.mae, 100.0 * o.gross, o.lit);
+            SCOPED_TRACE(s.name + ", light " + std::to_string(k));
+            EXPECT_GT(o.receivers, 1000);
+            EXPECT_TRUE(o.finite);
+            EXPECT_LT(o.mae, s.max_mae);
+            EXPECT_LT(o.gross, s.max_gross);
+        }
+    }
+
+    JobSystem jobs_{1};
+};
+
+std::shared_ptr<assets::Model> fixture(float radius, int lights) {
+    return test::make_test_scene({radius, lights, false});
+}
+
+int light_node(const assets::Model& m, int light) {
+    for (size_t i = 0; i < m.nodes.size(); ++i)
+        if (m.nodes[i].light == light) return int(i);
+    return -1;
+}
+
+void add_light(assets::Model& m, glm::vec3 p, float radius) {
+    m.lights.push_back(
+        {"extra" + std::to_string(m.lights.size()), glm::vec3(0.4f), 20.0f, 0.0f, radius});
+    assets::Node n;
+    n.name = m.lights.back().name;
+    n.light = int(m.lights.size()) - 1;
+    n.local.translation = p;
+    m.nodes.push_back(n);
+    m.roots.push_back(int(m.nodes.size()) - 1);
+}
+
+// Box at (-1, 0.9, 0.2), sphere r 0.6 at (1.1, 1.0, -0.3), light 0 at (-1.5, 4, 2) r 0.3.
+const glm::vec3 kSphere(1.1f, 1.0f, -0.3f);
+
+TEST_F(RobustnessTest, CameraInsideTheUmbra) {
+    // On the ground in the box's shadow (light 0 through the box centre to y = 0.12).
+    const glm::vec3 l(-1.5f, 4.0f, 2.0f), box(-1.0f, 0.9f, 0.2f);
+    const glm::vec3 eye = box + (box - l) * ((0.9f - 0.12f) / 3.1f);
+    // Near the ground most of this view is penumbra, where the wedges' interpolation error lives
+    // (issue 5: ~6 % mean there): the mean bound is looser, the gross-error bound is not. A wrong
+    // clear value for the camera would put most pixels off by a whole light.
+    check({"camera in umbra", fixture(0.3f, 1), eye, kSphere, 0.03f, 256, 0.06});
+}
+
+TEST_F(RobustnessTest, CameraInsideAPenumbraWithWedgesCrossingTheNearPlane) {
+    // Along the ground from the umbra outwards until light 0 is partly visible.
+    auto model = fixture(0.4f, 1);
+    ecs::Registry reg;
+    scene::instantiate(reg, model);
+    scene::update_world_transforms(reg);
+    shadow::ShadowSystem shadows;
+    const glm::vec3 l(-1.5f, 4.0f, 2.0f), box(-1.0f, 0.9f, 0.2f);
+    const glm::vec3 umbra = box + (box - l) * ((0.9f - 0.12f) / 3.1f);
+    glm::vec3 eye = umbra;
+    float vis = 0.0f;
+    for (float t = 0.0f; t < 1.5f; t += 0.01f) {
+        eye = umbra + glm::vec3(t, 0.0f, 0.0f);
+        shadows.update(reg, jobs_, eye, 0.1f);
+        vis = shadows.visibility(0, eye);
+        if (vis > 0.3f && vis < 0.7f) break;
+    }
+    ASSERT_GT(vis, 0.3f);
+    ASSERT_LT(vis, 0.7f);
+    std::printf("[ robustness ] camera at visibility %.2f\n", vis);
+    check({"camera in penumbra", model, eye, kSphere, 0.05f, 256, 0.06});
+}
+
+TEST_F(RobustnessTest, LightInsideACaster) {
+    auto m = fixture(0.2f, 1);
+    m->nodes[size_t(light_node(*m, 0))].local.translation = kSphere;
+    check(
+        {"light inside the sphere", m, {0.0f, 3.2f, 6.0f}, {0, 0, 0}, 0.05f, 64, 0.02, 0.01, true});
+}
+
+TEST_F(RobustnessTest, OpenAndNonManifoldCasters) {
+    auto m = fixture(0.3f, 1);
+    // Three fins sharing one edge (a non-manifold edge) and a single open quad, in the light.
+    assets::Primitive fins;
+    const glm::vec3 a(0.0f, 0.6f, 1.2f), b(0.0f, 1.4f, 1.2f);
+    for (int f = 0; f < 3; ++f) {
+        const float ang = 2.1f * float(f);
+        const glm::vec3 d = 0.5f * glm::vec3(std::cos(ang), 0.0f, std::sin(ang));
+        const uint32_t base = uint32_t(fins.positions.size());
+        for (glm::vec3 p : {a, b, b + d, a + d}) {
+            fins.positions.push_back(p);
+            fins.normals.push_back(glm::vec3(0, 1, 0));
+        }
+        fins.indices.insert(fins.indices.end(),
+                            {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    // Weld the shared edge: fins 1 and 2 reuse fin 0's a and b.
+    for (size_t i = 6; i < fins.indices.size(); ++i) {
+        const uint32_t v = fins.indices[i];
+        if (fins.positions[v] == a) fins.indices[i] = 0;
+        if (fins.positions[v] == b) fins.indices[i] = 1;
+    }
+    fins.material = 1;
+    assets::Primitive open;
+    for (glm::vec3 p : {glm::vec3(1.6f, 1.8f, 1.0f), glm::vec3(2.4f, 1.8f, 1.0f),
+                        glm::vec3(2.4f, 1.8f, 0.2f), glm::vec3(1.6f, 1.8f, 0.2f)}) {
+        open.positions.push_back(p);
+        open.normals.push_back(glm::vec3(0, 1, 0));
+    }
+    open.indices = {0, 1, 2, 0, 2, 3};
+    open.material = 2;
+    m->meshes.push_back({"fins", {fins}, {}});
+    m->meshes.push_back({"open", {open}, {}});
+    for (int i : {int(m->meshes.size()) - 2, int(m->meshes.size()) - 1}) {
+        assets::Node n;
+        n.name = m->meshes[size_t(i)].name;
+        n.mesh = i;
+        m->nodes.push_back(n);
+        m->roots.push_back(int(m->nodes.size()) - 1);
+    }
+    check({"open + non-manifold casters",
+           m,
+           {0.0f, 3.2f, 6.0f},
+           {0, 0.5f, 0},
+           0.05f,
+           256,
+           0.03,
+           0.015});
+}
+
+TEST_F(RobustnessTest, VeryLargeAndVerySmallScales) {
+    for (float s : {1000.0f, 0.001f}) {
+        auto m = fixture(0.3f, 1);
+        for (auto& n : m->nodes) {
+            n.local.translation *= s;
+            if (n.mesh >= 0) n.local.scale *= s;
+        }
+        for (auto& l : m->lights)
+            l.radius *= s;
+        check({"scale x" + std::to_string(s), m, glm::vec3(0.0f, 3.2f, 6.0f) * s,
+               glm::vec3(0.0f) * s, 0.05f * s});
+    }
+}
+
+TEST_F(RobustnessTest, LightMovingThroughACaster) {
+    // Light 0 descends through the box (centre (-1, 0.9, 0.2), half size 0.5).
+    for (float y : {2.5f, 1.6f, 1.2f, 0.9f, 0.6f}) {
+        auto m = fixture(0.15f, 1);
+        m->nodes[size_t(light_node(*m, 0))].local.translation = glm::vec3(-1.0f, y, 0.2f);
+        const bool inside = y < 1.4f && y > 0.4f;
+        check({"light through the box y=" + std::to_string(y),
+               m,
+               {0.0f, 3.2f, 6.0f},
+               {0, 0, 0},
+               0.05f,
+               inside ? 64u : 256u,
+               0.03,
+               0.02,
+               inside});
+    }
+}
+
+TEST_F(RobustnessTest, EightOverlappingLights) {
+    auto m = fixture(0.3f, 2);
+    for (int i = 0; i < 6; ++i) {
+        const float a = 1.05f * float(i);
+        add_light(*m, {2.5f * std::cos(a), 3.0f + 0.2f * float(i), 2.5f * std::sin(a)}, 0.25f);
+    }
+    check({"8 overlapping lights", m, {0.0f, 3.2f, 6.0f}, {0, 0, 0}, 0.05f, 64});
+}
+
+} // namespace
