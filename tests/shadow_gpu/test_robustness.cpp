@@ -41,7 +41,6 @@ struct Scenario {
     uint32_t hh_samples = 256;
     double max_mae = 0.02;    // mean |wedges - reference| over receiver pixels, per light
     double max_gross = 0.01;  // share of receiver pixels off by more than 0.5
-    bool expect_dark = false; // a light inside a caster: (almost) nothing is lit
 };
 
 struct Outcome {
