@@ -102,7 +102,11 @@ inline void blend_block(const Palette& pal, const uint8_t* joints, const float* 
 #endif
 
 inline __m128 madd3(__m128 a0, __m128 x, __m128 a1, __m128 y, __m128 a2, __m128 z) {
+#if defined(__FMA__)
+    return _mm_fmadd_ps(a0, x, _mm_fmadd_ps(a1, y, _mm_mul_ps(a2, z)));
+#else
     return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, x), _mm_mul_ps(a1, y)), _mm_mul_ps(a2, z));
+#endif
 }
 
 // Step (3) for positions: the same operation order as glm's mat4 * vec4 (x c0 + y c1) +
@@ -127,7 +131,11 @@ inline void transform_normals(const BlockMatrices& b, NormalMode mode, __m128& x
         // The cofactor matrix C = det * inverse-transpose; C n has the right direction when
         // multiplied by sign(det), and normalising removes |det|.
         auto cof = [](__m128 a, __m128 d, __m128 b_, __m128 c) {
+#if defined(__FMA__)
+            return _mm_fmsub_ps(a, d, _mm_mul_ps(b_, c));
+#else
             return _mm_sub_ps(_mm_mul_ps(a, d), _mm_mul_ps(b_, c));
+#endif
         };
         const __m128 c00 = cof(m[1][1], m[2][2], m[1][2], m[2][1]);
         const __m128 c01 = cof(m[1][2], m[2][0], m[1][0], m[2][2]);
