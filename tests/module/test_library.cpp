@@ -48,7 +48,11 @@ TEST(Library, OpensFindsSymbolsAndUnmapsOnClose) {
         EXPECT_TRUE(moved.is_open());
     } // closed here
     EXPECT_FALSE(module::is_mapped(copy));
+    EXPECT_EQ(module::count_mappings(copy), 0u);
+#ifndef __SANITIZE_ADDRESS__
+    // Under ASan the sanitizer's allocator maps memory of its own between the two counts.
     EXPECT_EQ(module::count_mappings(), maps_before);
+#endif
 }
 
 TEST(Library, DeletedFileStillCountsAsMapped) {

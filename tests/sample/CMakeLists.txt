@@ -16,3 +16,9 @@ add_test(NAME GameXvfb.drive_window
           "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
 set_tests_properties(GameXvfb.drive_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
   LABELS "game;xvfb")
+# Under ASan: Mesa's GLX/DRI driver is unloaded before LeakSanitizer runs, so what it keeps until
+# exit shows up as leaks from "<unknown module>" that no suppression can name. Leaks of our own
+# code are checked by every headless test; this one checks the window.
+if(PENUMBRA_SANITIZE)
+  set_tests_properties(GameXvfb.drive_window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
