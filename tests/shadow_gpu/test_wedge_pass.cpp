@@ -283,9 +283,9 @@ TEST(ShadowSystem, HardVolumesAreClosedAndWoundOutwards) {
     std::vector<glm::vec4> tris = shadows.frame().volume_vertices;
     ASSERT_GT(tris.size(), 300u);
     for (const auto& r : shadows.frame().lights)
-        EXPECT_EQ(shadow::orient_volume_sides(std::span(tris).subspan(r.volume_first,
-                                                                      r.volume_count)),
-                  0u);
+        EXPECT_EQ(
+            shadow::orient_volume_sides(std::span(tris).subspan(r.volume_first, r.volume_count)),
+            0u);
 }
 
 TEST(ShadowSystem, RepeatedFramesGiveTheSameWedges) {

@@ -235,4 +235,3 @@ void skin_blocks(const Job& job, size_t b0, size_t b1) {
         if (job.src_nrm) std::copy(dn, dn + count, job.dst_nrm + v);
     }
 }
-
