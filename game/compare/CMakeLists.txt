@@ -5,7 +5,7 @@ target_include_directories(penumbra_compare_canvas PUBLIC src)
 target_link_libraries(penumbra_compare_canvas PUBLIC penumbra::core PRIVATE penumbra_options)
 
 add_executable(penumbra-compare src/main.cpp src/compare.cpp src/sweep.cpp src/figures.cpp
-  src/session.cpp src/scene_setup.cpp)
+  src/session.cpp)
 target_link_libraries(penumbra-compare PRIVATE penumbra_options penumbra_compare_canvas
   penumbra::app penumbra::render penumbra::scene penumbra::assets penumbra::shadow_gpu
   penumbra::meshgen nlohmann_json::nlohmann_json CLI11::CLI11)

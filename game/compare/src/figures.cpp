@@ -84,7 +84,8 @@ struct Figure {
     std::vector<uint8_t> mask;
 };
 
-Result<Figure> open_figure(const fs::path& scene, const CompareArgs& a, SceneOverrides ov = {}) {
+Result<Figure> open_figure(const fs::path& scene, const CompareArgs& a,
+                           scene::SceneOverrides ov = {}) {
     auto s = Session::create({scene, a.camera, a.width, a.height, ov});
     if (!s) return s.error();
     Figure f;
@@ -260,7 +261,7 @@ int run_figures(const fs::path& content, const CompareArgs& a) {
         index.figure("Fig. 12 — the light grows, the umbra shrinks (fig12_spheres_logo)",
                      sheet.file);
         for (float radius : {0.1f, 0.3f, 0.6f}) {
-            SceneOverrides ov;
+            scene::SceneOverrides ov;
             ov.light_radius = radius;
             auto f = open_figure(content / "fig12_spheres_logo.gltf", a, ov);
             if (!f) {

@@ -42,7 +42,7 @@ Result<std::unique_ptr<Session>> Session::create(const SessionDesc& desc) {
     if (!app) return app.error();
     s->app_ = std::move(*app);
     auto& reg = s->app_->registry();
-    auto scene = load_scene(reg, desc.scene, desc.camera, desc.overrides);
+    auto scene = scene::load_scene_file(reg, desc.scene, desc.camera, desc.overrides);
     if (!scene) return scene.error();
     s->scene_ = std::move(*scene);
     render::RendererOptions ro;
@@ -56,7 +56,7 @@ Result<std::unique_ptr<Session>> Session::create(const SessionDesc& desc) {
     if (!renderer) return renderer.error();
     s->renderer_ = std::move(*renderer);
     scene::update_world_transforms(reg);
-    s->view_ = scene_camera(reg, s->scene_, desc.width, desc.height);
+    s->view_ = scene::scene_view(reg, s->scene_, desc.width, desc.height);
     s->shadows_.settings().li_mode = shadow::LiMode::Both;
     return s;
 }

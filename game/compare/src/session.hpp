@@ -4,7 +4,7 @@
 // first, the 255/n mix last) and, when timed, the median frame and shadow-pass milliseconds.
 #pragma once
 
-#include "scene_setup.hpp"
+#include "penumbra/scene/scene_file.hpp"
 
 #include "penumbra/app/app.hpp"
 #include "penumbra/core/image.hpp"
@@ -40,7 +40,7 @@ struct SessionDesc {
     std::filesystem::path scene;
     std::string camera = "main";
     int width = 512, height = 512;
-    SceneOverrides overrides;
+    scene::SceneOverrides overrides;
 };
 
 class Session {
@@ -61,7 +61,7 @@ private:
     SessionDesc desc_;
     std::unique_ptr<app::App> app_;
     std::unique_ptr<render::Renderer> renderer_;
-    LoadedScene scene_;
+    scene::LoadedScene scene_;
     scene::CameraView view_;
     shadow::ShadowSystem shadows_;
     std::vector<uint8_t> mask_;

@@ -1,0 +1,46 @@
+// Loading a scene file for the programs that render one (flythrough, comparison, soak): import,
+// instantiate, pick the named camera (or frame the bounds and say so), add default spherical
+// lights when the file has too few, apply light overrides (DESIGN's conventions).
+#pragma once
+
+#include "penumbra/assets/model.hpp"
+#include "penumbra/core/error.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/scene/camera.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace penumbra::scene {
+
+struct LoadedScene {
+    std::shared_ptr<const assets::Model> model; // null for scenes built in code
+    ecs::Entity instance;
+    std::optional<ecs::Entity> camera; // the named camera's entity, if found
+    CameraParams camera_params;
+};
+
+struct SceneOverrides {
+    std::optional<int> light_count;    // use the first N lights (adding defaults up to N)
+    std::optional<float> light_radius; // every light's sphere radius
+};
+
+// Keeps the first N lights (adding default ones above the scene when there are fewer) and
+// overrides every radius; `what` names the scene in messages.
+void apply_light_overrides(ecs::Registry& reg, const std::string& what,
+                           const SceneOverrides& overrides);
+
+// The camera named `camera_name` of the registry's scene (none: framed from bounds, said once).
+void pick_camera(ecs::Registry& reg, const std::string& what, const std::string& camera_name,
+                 LoadedScene& s);
+
+Result<LoadedScene> load_scene_file(ecs::Registry& reg, const std::filesystem::path& file,
+                                    const std::string& camera_name,
+                                    const SceneOverrides& overrides);
+
+// The view of the loaded scene's camera (or the framed fallback) at this frame.
+CameraView scene_view(ecs::Registry& reg, const LoadedScene& s, int width, int height);
+
+} // namespace penumbra::scene
