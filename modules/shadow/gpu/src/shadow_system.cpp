@@ -195,6 +195,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
     if (rebuilt) timings_.adjacency_ms = adj_clock.elapsed_ms();
     timings_.casters = uint32_t(active.size());
 
+    pair_casters_ = 0; // no pair of this frame yet (visibility() reads only this frame's)
     if (!settings_.enabled || lights.empty()) {
         for (const auto& l : lights)
             frame_.lights.emplace_back().light = l;
@@ -248,6 +249,8 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             w.wedge_ms = wed.elapsed_ms();
         }
     });
+
+    pair_casters_ = active.size();
 
     // Merge per light, in light order; split hull triangles into far (front faces, z-tested)
     // and near (back faces, no depth test: the camera may be inside).
@@ -328,15 +331,12 @@ float ShadowSystem::visibility(size_t light, glm::vec3 p) const {
     if (light >= frame_.lights.size()) return 1.0f;
     const LightShadowRange& r = frame_.lights[light];
     glm::vec3 start = query_start(r.light, p);
+    // The caps along light -> p, from the facing each (light, caster) pair found this frame.
     int caps = 0;
-    for (const auto& [e, c] : casters_) {
-        if (!c->valid || c->positions.empty()) continue;
-        // Facing from this frame's planes (cheap to recompute for the triangles the segment
-        // can reach: only when the segment meets the caster's bounds).
-        if (!segment_hits_box(start, p, c->bounds)) continue;
-        std::vector<uint8_t> lit;
-        compute_facing(c->planes, r.light.centre, lit);
-        caps += count_caps(c->adjacency, c->positions, lit, c->bounds, start, p);
+    for (size_t c = 0; c < pair_casters_; ++c) {
+        const PairWork& w = *pairs_[light * pair_casters_ + c];
+        caps +=
+            count_caps(w.caster->adjacency, w.caster->positions, w.lit, w.caster->bounds, start, p);
     }
     return li::light_visibility(frame_.wedges.data() + r.wedge_first, r.wedge_count, start, p, caps,
                                 settings_.falloff);

@@ -102,6 +102,7 @@ private:
     ShadowTimings timings_;
     std::vector<uint8_t> near_flags_; // per-frame scratch, kept so a steady frame allocates nothing
     std::vector<uint32_t> vertex_base_;
+    size_t pair_casters_ = 0; // casters per light in this frame's pairs_ (0: none this frame)
 };
 
 } // namespace penumbra::shadow
