@@ -3,5 +3,5 @@
 penumbra_library(shadow
   SOURCES src/adjacency.cpp src/silhouette.cpp src/wedge.cpp src/frame.cpp src/visibility.cpp
           src/reference.cpp src/point_volume.cpp src/light_samples.cpp src/image_metrics.cpp
-          src/hull_clip.cpp
+          src/hull_clip.cpp src/enclosure.cpp
   DEPS penumbra::core glm::glm)

@@ -20,7 +20,7 @@ bool away_from_boundaries(const RayOccluders& occ, glm::vec3 light, glm::vec3 p,
 }
 
 void check_hard(const char* name, const std::vector<const Caster*>& cs, glm::vec3 light,
-                glm::vec3 lo, glm::vec3 hi, uint64_t seed) {
+                glm::vec3 lo, glm::vec3 hi, uint64_t seed, int min_quads = 100) {
     LightRun run;
     run.run(cs, ShadowLight{light, 0.0f});
     const RayOccluders occ = occluders_of(cs);
@@ -47,7 +47,7 @@ void check_hard(const char* name, const std::vector<const Caster*>& cs, glm::vec
                 name, checked, crossing_quads, wrong);
     EXPECT_EQ(checked, 600) << name;
     EXPECT_EQ(wrong, 0) << name;
-    EXPECT_GT(crossing_quads, 100) << name; // the segments really went through shadow volumes
+    EXPECT_GE(crossing_quads, min_quads) << name; // the segments went through shadow volumes
 }
 
 TEST(ShadowHardShadow, RadiusZeroEqualsARayCastForClosedCasters) {
@@ -71,6 +71,21 @@ TEST(ShadowHardShadow, RadiusZeroWithSeveralCastersAndBranchVertices) {
     Caster b(std::move(touching));
     check_hard("sphere + touching boxes", {&a, &b}, glm::vec3(-3.0f, 1.5f, 6.0f),
                glm::vec3(-4, -4, -6), glm::vec3(4, 4, 1.5f), 6);
+}
+
+// A light inside a closed caster: everything outside is dark and the inner surface that faces the
+// light casts the silhouette (enclosure.hpp). The count starts from the caps facing away.
+TEST(ShadowHardShadow, RadiusZeroWithTheLightInsideAClosedCaster) {
+    Caster box_c(box(glm::vec3(-1), glm::vec3(1)));
+    Caster torus_c(torus(glm::vec3(0), 1.0f, 0.35f, 32, 12));
+    Caster noisy(noisy_sphere(glm::vec3(0), 1.0f, 32, 16, 0.35f, 4));
+    const glm::vec3 lo(-4, -4, -6), hi(4, 4, 1.5f);
+    // A convex caster has no silhouette from inside: only the caps say "dark".
+    check_hard("inside a box", {&box_c}, glm::vec3(0.3f, -0.2f, 0.1f), lo, hi, 7, 0);
+    // In the torus' tube the inner wall faces the light: silhouettes, wedges and caps together.
+    check_hard("inside a torus' tube", {&torus_c}, glm::vec3(1.0f, 0.05f, 0.02f), lo, hi, 8, 10);
+    // Star-shaped about the light: no face turns to it, caps only (like the box).
+    check_hard("inside a noisy sphere", {&noisy}, glm::vec3(0.1f, -0.1f, 0.2f), lo, hi, 9, 0);
 }
 
 } // namespace

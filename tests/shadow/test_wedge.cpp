@@ -71,9 +71,13 @@ TEST(ShadowWedge, EveryPlaneContainsItsEdgeAndItsLightPoint) {
             EXPECT_NEAR(dist(w.back, w.b), 0.0f, tol);
             EXPECT_NEAR(dist(w.left, w.a), 0.0f, tol);
             EXPECT_NEAR(dist(w.right, w.b), 0.0f, tol);
-            // f = c - r n on the front plane, b = c + r n on the back plane.
-            EXPECT_NEAR(dist(w.front, l.centre - l.radius * w.quad_normal), 0.0f, tol);
-            EXPECT_NEAR(dist(w.back, l.centre + l.radius * w.quad_normal), 0.0f, tol);
+            // f = c - r n on the front plane, b = c + r n on the back plane; for an edge whose
+            // line passes through the light sphere r is bounded by the line's distance d.
+            float re = l.radius;
+            if (w.kind == WedgeKind::Edge)
+                re = std::min(re, glm::length(glm::cross(w.a - l.centre, w.edge_dir)));
+            EXPECT_NEAR(dist(w.front, l.centre - re * w.quad_normal), 0.0f, tol);
+            EXPECT_NEAR(dist(w.back, l.centre + re * w.quad_normal), 0.0f, tol);
             for (glm::vec4 p : {w.front, w.back, w.left, w.right})
                 EXPECT_NEAR(glm::length(glm::vec3(p)), 1.0f, 1e-5f);
             // The light centre is outside (lit) for r > 0 and on the quad plane for r = 0.
@@ -84,6 +88,34 @@ TEST(ShadowWedge, EveryPlaneContainsItsEdgeAndItsLightPoint) {
             }
         }
     });
+}
+
+// An edge whose line passes through the light sphere (here 0.2 from the centre of a light of
+// radius 0.5) has no tangent plane: its front and back planes are bounded at the grazing case's
+// 45° from the quad plane instead of opening to atan(r / d) = 68°.
+TEST(ShadowWedge, EdgesWhoseLinePiercesTheLightStayWedges) {
+    Caster tri(triangle({0, 0.2f, 2}, {1, 0.2f, 3}, {0, 0.2f, 4}));
+    LightRun run;
+    run.run({&tri}, ShadowLight{glm::vec3(0), 0.5f});
+    int through = 0, others = 0;
+    for (const Wedge& w : run.out.wedges.wedges) {
+        if (w.kind != WedgeKind::Edge) continue;
+        const float d = glm::length(glm::cross(w.a, w.edge_dir)); // the light is at the origin
+        const glm::vec3 q = glm::normalize(glm::vec3(w.quad));
+        for (glm::vec4 p : {w.front, w.back}) {
+            const float c = std::min(1.0f, std::abs(glm::dot(glm::vec3(p), q)));
+            const float tilt = std::acos(c) * 57.29578f;
+            if (d < 0.5f) {
+                EXPECT_NEAR(tilt, 45.0f, 0.05f);
+                ++through;
+            } else {
+                EXPECT_LT(tilt, 45.0f);
+                ++others;
+            }
+        }
+    }
+    EXPECT_EQ(through, 2); // one edge, its front and back planes
+    EXPECT_EQ(others, 4);
 }
 
 TEST(ShadowWedge, AdjacentWedgesShareSidePlanesAndDirectionsExactly) {

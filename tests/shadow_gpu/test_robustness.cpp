@@ -41,6 +41,7 @@ struct Scenario {
     uint32_t hh_samples = 256;
     double max_mae = 0.02;   // mean |wedges - reference| over receiver pixels, per light
     double max_gross = 0.01; // share of receiver pixels off by more than 0.5
+    double max_lit = 1.0;    // mean wedge LI over the receivers (1: not checked)
 };
 
 struct Outcome {
@@ -112,6 +113,7 @@ protected:
             EXPECT_TRUE(o.finite);
             EXPECT_LT(o.mae, s.max_mae);
             EXPECT_LT(o.gross, s.max_gross);
+            EXPECT_LE(o.lit, s.max_lit);
         }
     }
 
@@ -175,14 +177,15 @@ TEST_F(RobustnessTest, CameraInsideAPenumbraWithWedgesCrossingTheNearPlane) {
     check({"camera in penumbra", model, eye, kSphere, 0.05f, 256, 0.06});
 }
 
-// A light inside a closed caster sees only the caster's back faces, and shadow volumes (the
-// wedges and the reference alike) let back faces pass light: both report the scene lit outside
-// the sphere, where physically it is dark. The check is that the two agree and nothing breaks;
-// making enclosing casters occlude (a point-in-mesh test per light) is left open.
+// A light inside a closed caster sees only the caster's back faces: its volumes are capped by
+// them, reversed (enclosure.hpp), in the wedges and the reference alike, so everything outside
+// the sphere is dark. (Before, both let the back faces pass light and lit the whole scene.)
 TEST_F(RobustnessTest, LightInsideACaster) {
     auto m = fixture(0.2f, 1);
     m->nodes[size_t(light_node(*m, 0))].local.translation = kSphere;
-    check({"light inside the sphere", m, {0.0f, 3.2f, 6.0f}, {0, 0, 0}, 0.05f, 64});
+    Scenario s{"light inside the sphere", m, {0.0f, 3.2f, 6.0f}, {0, 0, 0}, 0.05f, 64};
+    s.max_lit = 0.001;
+    check(s);
 }
 
 TEST_F(RobustnessTest, OpenAndNonManifoldCasters) {
@@ -254,15 +257,17 @@ TEST_F(RobustnessTest, LightMovingThroughACaster) {
     for (float y : {2.5f, 1.6f, 1.2f, 0.9f, 0.6f}) {
         auto m = fixture(0.15f, 1);
         m->nodes[size_t(light_node(*m, 0))].local.translation = glm::vec3(-1.0f, y, 0.2f);
-        // Inside the box the light sees only back faces: lit, like LightInsideACaster.
-        check({"light through the box y=" + std::to_string(y),
-               m,
-               {0.0f, 3.2f, 6.0f},
-               {0, 0, 0},
-               0.05f,
-               128,
-               0.03,
-               0.02});
+        // Inside the box (0.4 < y < 1.4) everything outside it is dark, like LightInsideACaster.
+        Scenario s{"light through the box y=" + std::to_string(y),
+                   m,
+                   {0.0f, 3.2f, 6.0f},
+                   {0, 0, 0},
+                   0.05f,
+                   128,
+                   0.03,
+                   0.02};
+        if (y > 0.4f && y < 1.4f) s.max_lit = 0.001;
+        check(s);
     }
 }
 

@@ -3,6 +3,7 @@
 
 #include "penumbra/core/check.hpp"
 #include "penumbra/core/clock.hpp"
+#include "penumbra/shadow/enclosure.hpp"
 
 namespace penumbra::shadow {
 
@@ -25,6 +26,7 @@ void run_light_shadow_job(const LightShadowJob& job) {
 
         Stopwatch sw;
         compute_facing(job.planes[c], job.light.centre, cs.lit);
+        cs.light_inside = light_inside_closed(adj, caster.positions, job.light.centre);
         cs.silhouette.clear();
         if (opt.reference_silhouettes)
             cs.silhouette =

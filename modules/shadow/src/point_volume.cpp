@@ -1,6 +1,8 @@
 // Hard shadow volumes from a point, their orientation repair and a brute-force ray count.
 #include "penumbra/shadow/point_volume.hpp"
 
+#include "penumbra/shadow/enclosure.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -13,27 +15,43 @@ uint32_t build_point_volume(const MeshAdjacency& adj, std::span<const glm::vec3>
                             PointVolumeScratch& s, std::vector<glm::vec4>& out, bool planes_ready) {
     if (!planes_ready) compute_triangle_planes(adj, pos, s.planes);
     compute_facing(s.planes, c, s.lit);
+    s.point_inside = light_inside_closed(adj, pos, c);
     s.edges.clear();
     find_silhouette_edges(adj, s.lit, s.edges);
+    append_shadow_volume(adj, pos, s.lit, s.point_inside, s.edges, c, out);
+    return uint32_t(s.edges.size());
+}
+
+void append_shadow_volume(const MeshAdjacency& adj, std::span<const glm::vec3> pos,
+                          std::span<const uint8_t> lit, bool point_inside,
+                          std::span<const SilhouetteEdge> edges, glm::vec3 c,
+                          std::vector<glm::vec4>& out) {
+    // Triangles hold input-vertex indices (representatives); silhouette edges hold welded ids.
     // Scaling about the point keeps the sides on the same rays (the shadow is unchanged) and
-    // moves the near cap just behind the lit surface it came from.
-    auto away = [&](glm::vec3 v) { return c + (v - c) * 1.001f; };
+    // moves the near cap just behind the lit surface it came from, which is then outside its own
+    // volume instead of z-fighting it. Inside a closed caster the caps are faces turned away from
+    // the point: they move just in front of their surface, which is then in shadow, as the
+    // wedges have it (and unlit anyway: it faces away).
+    const float scale = point_inside ? 0.999f : 1.001f;
+    auto away = [&](glm::vec3 v) { return c + (v - c) * scale; };
+    const uint8_t cap = point_inside ? 0 : 1;
     for (uint32_t t = 0; t < adj.triangle_count; ++t) {
-        if (!s.lit[t]) continue;
+        if ((lit[t] != 0) != (cap != 0)) continue;
         const uint32_t* tri = &adj.triangles[size_t(t) * 3];
-        for (int k = 0; k < 3; ++k)
+        // Faces away from an inside point are reversed: every cap faces the point.
+        const int k0 = point_inside ? 2 : 0, step = point_inside ? -1 : 1;
+        for (int i = 0, k = k0; i < 3; ++i, k += step)
             out.push_back(glm::vec4(away(pos[tri[k]]), 1.0f));
-        for (int k = 2; k >= 0; --k)
+        for (int i = 0, k = k0 + 2 * step; i < 3; ++i, k -= step)
             out.push_back(glm::vec4(pos[tri[k]] - c, 0.0f));
     }
-    for (const SilhouetteEdge& e : s.edges) {
+    for (const SilhouetteEdge& e : edges) {
         glm::vec3 a = away(pos[adj.position_index(e.v0)]);
         glm::vec3 b = away(pos[adj.position_index(e.v1)]);
         glm::vec4 ai(a - c, 0.0f), bi(b - c, 0.0f);
         out.insert(out.end(), {glm::vec4(b, 1.0f), glm::vec4(a, 1.0f), ai});
         out.insert(out.end(), {glm::vec4(b, 1.0f), ai, bi});
     }
-    return uint32_t(s.edges.size());
 }
 
 namespace {

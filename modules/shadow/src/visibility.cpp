@@ -32,20 +32,24 @@ int segment_crosses(const glm::dvec3& from, const glm::dvec3& d, const glm::dvec
 
 } // namespace
 
-int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, glm::vec3 from,
-                  glm::vec3 to) {
+int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool light_inside,
+                  glm::vec3 from, glm::vec3 to) {
     PENUMBRA_CHECK(caster.adjacency != nullptr, "caster without adjacency");
     const MeshAdjacency& adj = *caster.adjacency;
     PENUMBRA_CHECK(lit.size() == size_t(adj.triangle_count) + 1, "facing does not match caster");
     PENUMBRA_CHECK(caster.positions.size() == adj.vertex_count, "positions do not match caster");
     const glm::dvec3 o(from), d = glm::dvec3(to) - glm::dvec3(from);
+    // Inside: the faces away from the light are the caps, reversed (crossing one from its back
+    // counts +1).
+    const uint8_t cap = light_inside ? 0 : 1;
+    const int sign = light_inside ? -1 : 1;
     int sum = 0;
     for (uint32_t t = 0; t < adj.triangle_count; ++t) {
-        if (!lit[t]) continue;
+        if ((lit[t] != 0) != (cap != 0)) continue;
         const uint32_t* v = &adj.triangles[3 * t];
-        sum +=
-            segment_crosses(o, d, glm::dvec3(caster.positions[v[0]]),
-                            glm::dvec3(caster.positions[v[1]]), glm::dvec3(caster.positions[v[2]]));
+        sum += sign * segment_crosses(o, d, glm::dvec3(caster.positions[v[0]]),
+                                      glm::dvec3(caster.positions[v[1]]),
+                                      glm::dvec3(caster.positions[v[2]]));
     }
     return sum;
 }
@@ -55,7 +59,8 @@ int cap_crossings(const LightShadow& light, std::span<const ShadowCaster> caster
     PENUMBRA_CHECK(light.casters.size() == casters.size(), "light output does not match casters");
     int sum = 0;
     for (size_t c = 0; c < casters.size(); ++c)
-        sum += cap_crossings(casters[c], light.casters[c].lit, from, to);
+        sum += cap_crossings(casters[c], light.casters[c].lit, light.casters[c].light_inside, from,
+                             to);
     return sum;
 }
 

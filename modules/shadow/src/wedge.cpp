@@ -195,8 +195,15 @@ void make_planes(WedgeElement& el, const dvec3& c, double r) {
         el.back = -el.front;
         return;
     }
-    dvec3 f = c - r * el.n;
-    dvec3 b = c + r * el.n;
+    // The planes turn about the edge's line by atan(r / d) from the quad plane, d the line's
+    // distance from c. A line through the light sphere (d < r: the edge points at part of the
+    // light) has no tangent plane, and unbounded they would open to a half-space and correct the
+    // LI far from any penumbra; bounded by the grazing case (d = r, 45°) they stay a wedge. The
+    // quad, and so the hard volume, is unchanged.
+    const double d = glm::length(glm::cross(el.a - c, el.e)); // el.e is unit
+    const double re = el.kind == WedgeKind::Edge ? std::min(r, d) : r;
+    dvec3 f = c - re * el.n;
+    dvec3 b = c + re * el.n;
     dvec3 nf = normalize_or_zero(glm::cross(el.a - f, el.e));
     dvec3 nb = normalize_or_zero(glm::cross(el.e, el.a - b));
     el.front = dvec4(nf, -glm::dot(nf, mid));

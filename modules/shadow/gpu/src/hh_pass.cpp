@@ -173,8 +173,9 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
                 if (!c->valid) continue;
                 build_point_volume(c->adjacency, c->positions, x, c->scratch, soup_, true);
                 if (options_.zpass_when_outside)
-                    eye_caps += cap_crossings(ShadowCaster{&c->adjacency, c->positions},
-                                              c->scratch.lit, x, ctx.camera.position);
+                    eye_caps +=
+                        cap_crossings(ShadowCaster{&c->adjacency, c->positions}, c->scratch.lit,
+                                      c->scratch.point_inside, x, ctx.camera.position);
             }
             bool zfail = !options_.zpass_when_outside || eye_caps != 0;
             stats_.cpu_volume_ms += sw.elapsed_ms();

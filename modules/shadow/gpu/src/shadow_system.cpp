@@ -8,7 +8,9 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/enclosure.hpp"
 #include "penumbra/shadow/li_eval.hpp"
+#include "penumbra/shadow/point_volume.hpp"
 #include "penumbra/shadow/visibility.hpp"
 
 #include <algorithm>
@@ -31,6 +33,7 @@ struct ShadowSystem::PairWork {
     size_t light = 0;
     Caster* caster = nullptr;
     std::vector<uint8_t> lit;
+    bool light_inside = false; // the light centre is inside this closed caster
     std::vector<SilhouetteEdge> edges;
     LoopScratch loop_scratch;
     SilhouetteLoops loops;
@@ -61,44 +64,14 @@ bool segment_hits_box(glm::vec3 a, glm::vec3 b, const scene::Aabb& box) {
     return true;
 }
 
-// Light-facing triangles of one caster that the segment a→b crosses: each is a crossing of the
-// shadow volume's cap, where LI drops by one without a wedge (li_eval.hpp). The shadow module's
-// cap_crossings does the counting; the bounds test skips casters the segment cannot reach.
+// Caps of one caster that the segment a→b crosses: each is a crossing of the shadow volume's
+// cap, where LI drops by one without a wedge (li_eval.hpp). The shadow module's cap_crossings
+// does the counting; the bounds test skips casters the segment cannot reach.
 int count_caps(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
-               const std::vector<uint8_t>& lit, const scene::Aabb& bounds, glm::vec3 a,
-               glm::vec3 b) {
+               const std::vector<uint8_t>& lit, bool light_inside, const scene::Aabb& bounds,
+               glm::vec3 a, glm::vec3 b) {
     if (!segment_hits_box(a, b, bounds)) return 0;
-    return cap_crossings(ShadowCaster{&adj, pos}, lit, a, b);
-}
-
-// Closed shadow volume of the light-facing triangles [§3]: near cap (the lit triangles), far cap
-// (the lit triangles projected to infinity, winding reversed: unlike the unlit triangles this
-// closes the volume of open casters too) and one quad per silhouette edge A->B, wound
-// (B, A, A∞, B∞) so its normal is the wedge's quad normal n = cross(A - c, B - A), out of it.
-void build_volume(const MeshAdjacency& adj, const std::vector<glm::vec3>& pos,
-                  const std::vector<uint8_t>& lit, const std::vector<SilhouetteEdge>& edges,
-                  glm::vec3 c, std::vector<glm::vec4>& out) {
-    out.clear();
-    // Triangles hold input-vertex indices (representatives); silhouette edges hold welded ids.
-    // Finite vertices are pushed away from the light by scaling about its centre: the sides stay
-    // on the same light rays (the shadow is unchanged) while the near cap moves just behind the
-    // lit surface it came from, which is then outside its own volume instead of z-fighting it.
-    auto away = [&](glm::vec3 v) { return c + (v - c) * 1.001f; };
-    auto p = [&](uint32_t welded) { return away(pos[adj.position_index(welded)]); };
-    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
-        if (!lit[t]) continue;
-        const uint32_t* tri = &adj.triangles[size_t(t) * 3];
-        for (int k = 0; k < 3; ++k)
-            out.push_back(glm::vec4(away(pos[tri[k]]), 1.0f));
-        for (int k = 2; k >= 0; --k)
-            out.push_back(glm::vec4(pos[tri[k]] - c, 0.0f));
-    }
-    for (const SilhouetteEdge& e : edges) {
-        glm::vec3 a = p(e.v0), b = p(e.v1);
-        glm::vec4 ai(a - c, 0.0f), bi(b - c, 0.0f);
-        out.insert(out.end(), {glm::vec4(b, 1.0f), glm::vec4(a, 1.0f), ai});
-        out.insert(out.end(), {glm::vec4(b, 1.0f), ai, bi});
-    }
+    return cap_crossings(ShadowCaster{&adj, pos}, lit, light_inside, a, b);
 }
 
 // Where the LI integration of a point query starts: just off the light centre towards the point.
@@ -230,6 +203,12 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             const Caster& c = *w.caster;
             Stopwatch sil;
             compute_facing(c.planes, light.centre, w.lit);
+            // The caster's bounds first: most lights are nowhere near inside.
+            const glm::vec3 lc = light.centre;
+            w.light_inside = !c.bounds.empty() &&
+                             glm::all(glm::greaterThanEqual(lc, c.bounds.min)) &&
+                             glm::all(glm::lessThanEqual(lc, c.bounds.max)) &&
+                             light_inside_closed(c.adjacency, c.positions, lc);
             w.edges.clear(); // find_silhouette_edges appends; the pair's buffer lives on
             find_silhouette_edges(c.adjacency, w.lit, w.edges);
             chain_loops(c.adjacency, c.positions, light.centre, w.edges, w.loop_scratch, w.loops);
@@ -239,13 +218,13 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             if (settings_.build_wedges) {
                 build_wedges(c.adjacency, c.positions, w.loops, light, wedge_options,
                              w.wedge_scratch, w.out);
-                w.eye_caps = count_caps(c.adjacency, c.positions, w.lit, c.bounds,
+                w.eye_caps = count_caps(c.adjacency, c.positions, w.lit, w.light_inside, c.bounds,
                                         query_start(light, eye), eye);
             }
+            w.volume.clear();
             if (settings_.build_volumes)
-                build_volume(c.adjacency, c.positions, w.lit, w.edges, light.centre, w.volume);
-            else
-                w.volume.clear();
+                append_shadow_volume(c.adjacency, c.positions, w.lit, w.light_inside, w.edges,
+                                     light.centre, w.volume);
             w.wedge_ms = wed.elapsed_ms();
         }
     });
@@ -333,10 +312,10 @@ float ShadowSystem::visibility(size_t light, glm::vec3 p) const {
     glm::vec3 start = query_start(r.light, p);
     // The caps along light -> p, from the facing each (light, caster) pair found this frame.
     int caps = 0;
-    for (size_t c = 0; c < pair_casters_; ++c) {
-        const PairWork& w = *pairs_[light * pair_casters_ + c];
-        caps +=
-            count_caps(w.caster->adjacency, w.caster->positions, w.lit, w.caster->bounds, start, p);
+    for (size_t i = 0; i < pair_casters_; ++i) {
+        const PairWork& w = *pairs_[light * pair_casters_ + i];
+        const Caster& c = *w.caster;
+        caps += count_caps(c.adjacency, c.positions, w.lit, w.light_inside, c.bounds, start, p);
     }
     return li::light_visibility(frame_.wedges.data() + r.wedge_first, r.wedge_count, start, p, caps,
                                 settings_.falloff);

@@ -36,7 +36,8 @@ struct ShadowOptions {
 
 // What one light keeps per caster.
 struct CasterShadow {
-    std::vector<uint8_t> lit; // facing per triangle (+ sentinel): the caps for visibility queries
+    std::vector<uint8_t> lit;  // facing per triangle (+ sentinel): the caps for visibility queries
+    bool light_inside = false; // the light centre is inside this closed caster (enclosure.hpp)
     std::vector<SilhouetteEdge> silhouette;
     SilhouetteLoops loops;
     uint32_t first_wedge = 0; // this caster's wedges in LightShadow::wedges

@@ -11,6 +11,10 @@
 // sign of a count, so a volume with reversed sides still looks right wherever a ray crosses only
 // sides; it breaks exactly where a ray behind the receiver enters through a side and leaves
 // through the far cap (issue 4 item 5).
+//
+// A point inside a closed caster (enclosure.hpp) caps its volume with the triangles facing away
+// from it, reversed, so that they too face the point, and pulled a hair towards it (the caster's
+// outside, turned away from the light, is then in shadow); the sides are the same quads.
 #pragma once
 
 #include "penumbra/shadow/adjacency.hpp"
@@ -28,7 +32,16 @@ struct PointVolumeScratch {
     TrianglePlanes planes;
     std::vector<uint8_t> lit;
     std::vector<SilhouetteEdge> edges;
+    bool point_inside = false; // the last point was inside the closed caster
 };
+
+// Appends the closed volume for a facing already computed: caps from `lit` (or from the faces
+// away, reversed, when `point_inside`), one quad per silhouette edge. Shared by
+// build_point_volume and the shadow system's per-frame hard volumes.
+void append_shadow_volume(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
+                          std::span<const uint8_t> lit, bool point_inside,
+                          std::span<const SilhouetteEdge> edges, glm::vec3 point,
+                          std::vector<glm::vec4>& out);
 
 // Appends the closed shadow volume of one caster seen from `point` (3 vec4 per triangle).
 // Returns the number of silhouette edges. `planes_ready`: scratch.planes already hold this

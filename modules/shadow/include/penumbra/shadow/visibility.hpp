@@ -14,11 +14,13 @@
 
 namespace penumbra::shadow {
 
-// Signed number of light-facing triangles (lit[t] != 0) that the open segment from -> to
-// crosses: +1 for each crossed from its front (the side facing the light) to its back, -1 the
-// other way. A segment from the light centre only ever crosses caps front to back.
-int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, glm::vec3 from,
-                  glm::vec3 to);
+// Signed number of the caster's caps that the open segment from -> to crosses: +1 for each
+// crossed from the light's side to the other, -1 the other way. The caps are the light-facing
+// triangles (lit[t] != 0), or, when the light centre is inside the closed caster
+// (`light_inside`, enclosure.hpp), the triangles facing away from it, reversed. A segment from the
+// light centre only ever crosses caps from the light's side.
+int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool light_inside,
+                  glm::vec3 from, glm::vec3 to);
 
 // Sum over every caster of a light's output.
 int cap_crossings(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 from,
