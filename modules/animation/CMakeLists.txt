@@ -5,6 +5,7 @@ penumbra_library(animation
     src/sampler.cpp
     src/clip.cpp
     src/pose.cpp
+    src/scope.cpp
     src/blend.cpp
     src/palette.cpp
     src/morph.cpp

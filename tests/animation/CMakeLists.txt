@@ -11,6 +11,13 @@ penumbra_test(animation
     test_morph.cpp
     test_skinning.cpp
     test_gltf_files.cpp
+    test_scope.cpp
   DEPS penumbra::animation)
 
 penumbra_benchmark(animation SOURCES bench_animation.cpp DEPS penumbra::animation)
+
+# Per-character clips through the ECS: node extras read by the scene loader, one Animator per
+# character (modules/animation/system).
+penumbra_test(animation_system
+  SOURCES test_crowd_clips.cpp
+  DEPS penumbra::animation_system penumbra::scene penumbra::assets nlohmann_json::nlohmann_json)

@@ -6,7 +6,6 @@
 
 namespace penumbra::animation {
 
-using assets::ChannelPath;
 using assets::Model;
 
 Pose rest_pose(const Model& model) {
@@ -56,20 +55,7 @@ void sample_clip(const Model& model, int animation, float time, Pose& pose,
                        "animation channel names a sampler out of range");
         const assets::AnimationSampler& s = anim.samplers[size_t(ch.sampler)];
         assets::Transform& t = pose.local[size_t(ch.node)];
-        switch (ch.path) {
-        case ChannelPath::Translation:
-            t.translation = sample_vec3(s, time);
-            break;
-        case ChannelPath::Rotation:
-            t.rotation = sample_rotation(s, time, options);
-            break;
-        case ChannelPath::Scale:
-            t.scale = sample_vec3(s, time);
-            break;
-        case ChannelPath::Weights:
-            sample_weights(s, time, pose.weights[size_t(ch.node)]);
-            break;
-        }
+        apply_channel(ch, s, time, options, t, pose.weights[size_t(ch.node)]);
     }
 }
 

@@ -152,4 +152,22 @@ void sample_weights(const AnimationSampler& sampler, float time, std::span<float
     sample_components(sampler, time, out.data(), count);
 }
 
+void apply_channel(const assets::AnimationChannel& ch, const AnimationSampler& s, float time,
+                   const SampleOptions& options, assets::Transform& t, std::span<float> weights) {
+    switch (ch.path) {
+    case assets::ChannelPath::Translation:
+        t.translation = sample_vec3(s, time);
+        break;
+    case assets::ChannelPath::Rotation:
+        t.rotation = sample_rotation(s, time, options);
+        break;
+    case assets::ChannelPath::Scale:
+        t.scale = sample_vec3(s, time);
+        break;
+    case assets::ChannelPath::Weights:
+        sample_weights(s, time, weights);
+        break;
+    }
+}
+
 } // namespace penumbra::animation

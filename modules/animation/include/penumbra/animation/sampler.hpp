@@ -37,6 +37,12 @@ glm::quat sample_rotation(const assets::AnimationSampler& sampler, float time,
 // weights; the rest of `out` is left untouched.
 void sample_weights(const assets::AnimationSampler& sampler, float time, std::span<float> out);
 
+// One channel at `time` into its target's transform (or morph weights): what clip sampling does
+// for every channel it plays, whole-model or scoped (pose.hpp, scope.hpp).
+void apply_channel(const assets::AnimationChannel& channel, const assets::AnimationSampler& sampler,
+                   float time, const SampleOptions& options, assets::Transform& target,
+                   std::span<float> weights);
+
 // Quaternion helpers shared with blending. Both negate b when dot(a, b) < 0 (shortest path).
 glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float u);
 glm::quat nlerp_shortest(const glm::quat& a, const glm::quat& b, float u);
