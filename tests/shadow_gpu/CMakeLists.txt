@@ -10,3 +10,7 @@ if(TARGET bench_li_pass)
   target_compile_definitions(bench_li_pass PRIVATE
     PENUMBRA_GENERATED_CONTENT="${CMAKE_BINARY_DIR}/content")
 endif()
+# The shadow-method parser (shadow_method.hpp): pure string work, no GL context.
+penumbra_test(shadow_method
+  SOURCES test_shadow_method.cpp
+  DEPS penumbra::shadow_gpu)

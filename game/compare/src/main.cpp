@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
                    "Heckbert/Herf reference samples per light")
         ->check(CLI::Range(1, 4096));
     cli.add_option("--methods", opt.methods,
-                   "methods to compare (wedges wedges:falloff hard hh:N pcss)");
+                   "methods to compare (wedges wedges:falloff hard hh:N pcss none)");
     cli.add_option("--frames", opt.frames, "timed frames per method")->check(CLI::Range(1, 1000));
     cli.add_option("--out", opt.out, "output directory");
     cli.add_option("--pcss-sweep", sweep, "sweep PCSS parameters on these scenes instead");

@@ -3,14 +3,11 @@
 #include "penumbra/core/clock.hpp"
 #include "penumbra/gpu/gl.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/hh_pass.hpp"
-#include "penumbra/shadow/volume_pass.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
+#include "penumbra/shadow/shadow_method.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cstdlib>
 
 namespace penumbra::compare {
@@ -66,41 +63,25 @@ std::string Session::renderer_string() {
 }
 
 Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) {
-    std::unique_ptr<render::VisibilityPass> pass;
-    bool uses_system = false;
+    auto method = shadow::parse_shadow_method(m);
+    if (!method) return method.error();
     auto& st = shadows_.settings();
     st.wedges.corner_wedges = cfg.corner_wedges;
+    // wedges:falloff turns falloff on [§4.2] (closer to the circular segment of a straight edge
+    // than the linear s: tests/shadow/test_analytic.cpp, mean 0.025 instead of 0.037); every
+    // other method renders with the linear s.
     st.falloff = false;
-    if (m == "wedges" || m == "wedges:falloff") {
-        // wedges:falloff: s' = 3s^2 - 2s^3 [§4.2], closer to the circular segment of a straight
-        // edge than the linear s (tests/shadow/test_analytic.cpp: mean 0.025 instead of 0.037).
-        st.falloff = m == "wedges:falloff";
-        st.build_wedges = true, st.build_volumes = false, uses_system = true;
-        pass = std::make_unique<shadow::WedgeLiPass>(shadows_);
-    } else if (m == "hard") {
-        st.build_wedges = false, st.build_volumes = true, uses_system = true;
-        pass = std::make_unique<shadow::VolumeLiPass>(shadows_);
-    } else if (m.starts_with("hh:")) {
-        uint32_t n = 0;
-        auto [end, ec] = std::from_chars(m.data() + 3, m.data() + m.size(), n);
-        if (ec != std::errc() || end != m.data() + m.size() || n < 1 ||
-            n > shadow::HhOptions::kMaxSamples)
-            return Error::make(Errc::InvalidArgument, "method '{}': want hh:N, N in [1, {}]", m,
-                               shadow::HhOptions::kMaxSamples);
-        pass = std::make_unique<shadow::HeckbertHerfPass>(shadow::HhOptions{.samples = n});
-    } else if (m == "pcss") {
-        pass = std::make_unique<shadow::PcssLiPass>(cfg.pcss);
-    } else {
-        return Error::make(Errc::InvalidArgument,
-                           "unknown method '{}' (wedges, wedges:falloff, hard, hh:N, pcss)", m);
-    }
+    // none still fills the LI layers (fully lit), so its images and errors mean something.
+    auto setup = shadow::configure_shadow_method(*method, shadows_, *renderer_,
+                                                 {.pcss = cfg.pcss, .lit_li = true});
+    if (!setup) return setup.error();
+    const bool uses_system = (*setup)->needs_shadow_update();
     auto& reg = app_->registry();
     const float near_radius = view_.znear * 2.0f;
     auto frame = [&] {
         if (uses_system) shadows_.update(reg, app_->jobs(), view_.position, near_radius);
         renderer_->render(reg, view_);
     };
-    renderer_->set_visibility_pass(pass.get());
     Rendered r;
     r.method = m;
     if (cfg.frames <= 0) {
@@ -137,8 +118,7 @@ Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) 
     mask_.assign(depth.size(), 0);
     for (size_t i = 0; i < depth.size(); ++i)
         mask_[i] = depth[i] > 0.0f;
-    renderer_->set_visibility_pass(nullptr);
-    return r;
+    return r; // *setup unplugs its pass
 }
 
 } // namespace penumbra::compare

@@ -1,7 +1,8 @@
 // One scene in one headless GL context, rendered with any shadow method: the shared core of the
 // comparison table, the PCSS sweep and the paper figures. A method is named as on the command
-// line ("wedges", "hard", "hh:N", "pcss"); each render returns the LI layers in [0,1] (lights
-// first, the 255/n mix last) and, when timed, the median frame and shadow-pass milliseconds.
+// line and parsed by penumbra/shadow/shadow_method.hpp ("wedges", "wedges:falloff", "hard",
+// "hh:N", "pcss", "none"); each render returns the LI layers in [0,1] (lights first, the 255/n
+// mix last) and, when timed, the median frame and shadow-pass milliseconds.
 #pragma once
 
 #include "penumbra/scene/scene_file.hpp"
@@ -47,7 +48,8 @@ class Session {
 public:
     static Result<std::unique_ptr<Session>> create(const SessionDesc& desc);
 
-    // Unknown method names are InvalidArgument.
+    // Unknown method names are InvalidArgument (the message quotes the name and lists the valid
+    // ones). `none` renders fully lit LI layers.
     Result<Rendered> render(const std::string& method, const MethodConfig& config = {});
 
     // Pixels with a surface (from the last render's depth).

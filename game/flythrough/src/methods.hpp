@@ -1,47 +1,26 @@
-// The one place that turns a shadow method name into renderer + ShadowSystem configuration:
-// "wedges | hard | hh:N | pcss | none". Every runner mode (single run, sweeps, suite) goes
-// through configure_method(), so a new method is one branch here.
+// penumbra-flythrough's view of the shared shadow-method parser and configurator
+// (penumbra/shadow/shadow_method.hpp): every runner mode (single run, sweeps, suite) goes through
+// parse_method() and configure_method(), so a new method is added there, once, for every tool.
+// What stays here is the flythrough's own limit on hh:N.
 #pragma once
 
-#include "penumbra/core/error.hpp"
-#include "penumbra/render/renderer.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/shadow_method.hpp"
 
 #include <memory>
-#include <string>
 #include <string_view>
 
 namespace penumbra::flythrough {
 
-enum class MethodKind { Wedges, Hard, HeckbertHerf, Pcss, None };
+using MethodKind = shadow::MethodKind;
+using Method = shadow::ShadowMethod;
+using MethodSetup = shadow::ShadowMethodSetup;
 
-struct Method {
-    MethodKind kind = MethodKind::Wedges;
-    int samples = 0;          // hh:N light samples
-    std::string name() const; // canonical spelling: "wedges", "hh:128", ...
-};
+// hh:N runs N hard shadows per light per measured frame: the flythrough caps N below the pass's
+// own limit (HhOptions::kMaxSamples) to keep sweeps and the suite within minutes on llvmpipe.
+inline constexpr int kMaxHhSamples = 1024;
 
-// Parses "wedges", "hard", "hh:N" (1 <= N <= 1024), "pcss" or "none".
+// Parses "wedges", "wedges:falloff", "hard", "hh:N" (1 <= N <= kMaxHhSamples), "pcss" or "none".
 Result<Method> parse_method(std::string_view text);
-
-// The passes of one configured method; plugged into the renderer by configure_method and
-// unplugged on destruction. `shadowed` says whether ShadowSystem::update must run per frame.
-class MethodSetup {
-public:
-    virtual ~MethodSetup();
-    bool shadowed() const { return shadowed_; }
-    const Method& method() const { return method_; }
-    double upload_ms() const; // the method's own CPU upload time this frame (0 if none)
-
-protected:
-    friend Result<std::unique_ptr<MethodSetup>>
-    configure_method(const Method&, shadow::ShadowSystem&, render::Renderer&, bool);
-    MethodSetup() = default;
-    Method method_;
-    bool shadowed_ = false;
-    render::Renderer* renderer_ = nullptr;
-    std::unique_ptr<render::VisibilityPass> pass_;
-};
 
 // Sets the renderer's visibility pass and the ShadowSystem's build switches for `method`.
 // `lit_li` (for --dump-li): with method none, still fill every LI layer with 255 so the dump

@@ -228,7 +228,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
                 float near_radius =
                     view.znear * std::sqrt(1.0f + std::pow(std::tan(view.yfov * 0.5f), 2.0f) *
                                                       (1.0f + float(w * w) / float(h * h)));
-                if ((*setup)->shadowed())
+                if ((*setup)->needs_shadow_update())
                     shadows->update(reg, app_->jobs(), view.position, near_radius);
                 renderer.render(reg, view);
                 if (options_.window) renderer.present(size.x, size.y);
@@ -236,7 +236,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
                 rec.frame_ms = anim_ms_ + sw.elapsed_ms();
                 if (!measured) return;
                 const auto& st = shadows->timings();
-                bool sh = (*setup)->shadowed();
+                bool sh = (*setup)->needs_shadow_update();
                 rec.repeat = rep;
                 rec.index = i;
                 rec.time = t;

@@ -65,7 +65,11 @@ public:
     T& emplace(Entity e, A&&... args) {
         prepare(e);
         T* slot = slot_for_write(size());
-        ::new (static_cast<void*>(slot)) T(std::forward<A>(args)...);
+        // Braces for aggregates: parenthesised aggregate init (P0960) needs clang >= 16.
+        if constexpr (std::is_constructible_v<T, A&&...>)
+            ::new (static_cast<void*>(slot)) T(std::forward<A>(args)...);
+        else
+            ::new (static_cast<void*>(slot)) T{std::forward<A>(args)...};
         commit(e); // cannot fail after prepare()
         return *slot;
     }
