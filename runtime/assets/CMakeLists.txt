@@ -1,6 +1,7 @@
 penumbra_library(assets
   SOURCES
     src/accessor.cpp
+    src/extras.cpp
     src/geometry.cpp
     src/glb.cpp
     src/image_decode.cpp
@@ -11,5 +12,5 @@ penumbra_library(assets
     src/import_scene.cpp
     src/save.cpp
     src/transform.cpp
-  DEPS penumbra::core glm::glm
+  DEPS penumbra::core glm::glm nlohmann_json::nlohmann_json
   PRIVATE_DEPS TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -7,6 +7,7 @@ penumbra_test(assets
     test_import_features.cpp
     test_roundtrip.cpp
     test_geometry.cpp
+    test_extras.cpp
   DEPS penumbra::assets nlohmann_json::nlohmann_json PkgConfig::STB)
 
 penumbra_benchmark(assets

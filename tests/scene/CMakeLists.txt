@@ -1,5 +1,5 @@
 # Tests of modules/scene that need no GL context: camera paths (parser, interpolation) and the
-# animation hints read from node extras.
+# animation hints read from the imported node extras.
 penumbra_test(scene
   SOURCES test_camera_path.cpp test_node_extras.cpp
   DEPS penumbra::scene)

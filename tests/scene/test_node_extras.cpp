@@ -1,6 +1,10 @@
-// Animation hints from glTF node extras: what parse_clip_hints keeps, what it warns about, and
-// the .glb container (the JSON chunk is read; the binary chunk is never looked at).
+// Animation hints from glTF node extras, read from what the importer keeps (assets::Node::extras):
+// what clip_hints keeps and what it warns about (naming the file and the node), the same through a
+// .glb, and instantiate() putting AnimationHint components on the node entities.
+#include <penumbra/assets/gltf.hpp>
 #include <penumbra/core/file.hpp>
+#include <penumbra/scene/components.hpp>
+#include <penumbra/scene/instantiate.hpp>
 #include <penumbra/scene/node_extras.hpp>
 
 #include "testing/paths.hpp"
@@ -24,16 +28,41 @@ const char* const kDoc = R"({
     {"name": "e", "extras": {"clip": 3}},
     {"name": "f", "extras": {"clip": "run", "phase": "late"}},
     {"name": "g", "extras": {"clip": "run", "phase": 1.75}},
-    {"name": "h", "extras": {"clip": "run", "phase": -0.25}}
+    {"name": "h", "extras": {"clip": "run", "phase": -0.25}},
+    {"name": "i", "extras": ["clip", "walk"]}
   ]
 })";
 
-TEST(NodeExtras, KeepsClipHintsAndWarnsAboutBadOnes) {
+void put32(std::string& s, uint32_t v) {
+    char b[4];
+    std::memcpy(b, &v, 4);
+    s.append(b, 4);
+}
+
+// kDoc as a .glb holding only its JSON chunk (the document has no buffers).
+std::string as_glb(std::string json) {
+    while (json.size() % 4)
+        json += ' ';
+    std::string glb = "glTF";
+    put32(glb, 2);
+    put32(glb, uint32_t(12 + 8 + json.size()));
+    put32(glb, uint32_t(json.size()));
+    put32(glb, 0x4E4F534Au); // JSON
+    return glb + json;
+}
+
+std::shared_ptr<const assets::Model> load(const std::filesystem::path& file,
+                                          const std::string& bytes) {
+    EXPECT_TRUE(file::write_text(file, bytes).has_value());
+    auto m = assets::load_gltf(file);
+    EXPECT_TRUE(m.has_value()) << m.error().message;
+    return m ? std::make_shared<const assets::Model>(std::move(*m)) : nullptr;
+}
+
+void expect_doc_hints(const assets::Model& model, const std::string& file) {
     std::vector<std::string> warnings;
-    auto hints = parse_clip_hints(kDoc, "doc.gltf", &warnings);
-    ASSERT_TRUE(hints.has_value()) << hints.error().message;
-    ASSERT_EQ(hints->size(), 5u);
-    const auto& h = *hints;
+    const auto h = clip_hints(model, &warnings);
+    ASSERT_EQ(h.size(), 5u);
     EXPECT_EQ(h[0].node, 0);
     EXPECT_EQ(h[0].clip, "walk");
     EXPECT_FLOAT_EQ(h[0].phase, 0.25f);
@@ -46,55 +75,80 @@ TEST(NodeExtras, KeepsClipHintsAndWarnsAboutBadOnes) {
     EXPECT_FLOAT_EQ(h[3].phase, 0.75f);
     EXPECT_EQ(h[4].node, 7);
     EXPECT_FLOAT_EQ(h[4].phase, 0.75f);
-    ASSERT_EQ(warnings.size(), 2u); // node 4's clip, node 5's phase
-    EXPECT_NE(warnings[0].find("doc.gltf: node 4"), std::string::npos) << warnings[0];
-    EXPECT_NE(warnings[1].find("doc.gltf: node 5"), std::string::npos) << warnings[1];
+    ASSERT_EQ(warnings.size(), 2u); // node 4's clip, node 5's phase; node 8's array is no hint
+    EXPECT_NE(warnings[0].find(file + ": node 4 'e'"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[0].find("extras.clip"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[1].find(file + ": node 5 'f'"), std::string::npos) << warnings[1];
+    EXPECT_NE(warnings[1].find("extras.phase"), std::string::npos) << warnings[1];
 }
 
-TEST(NodeExtras, NotJsonIsAParseErrorNamingTheFile) {
-    auto hints = parse_clip_hints("{\"nodes\": [", "broken.gltf");
-    ASSERT_FALSE(hints.has_value());
-    EXPECT_EQ(hints.error().code, Errc::ParseError);
-    EXPECT_NE(hints.error().message.find("broken.gltf"), std::string::npos);
-    EXPECT_FALSE(parse_clip_hints("[1, 2]", "array.gltf").has_value());
-    auto none = parse_clip_hints(R"({"asset": {"version": "2.0"}})", "empty.gltf");
-    ASSERT_TRUE(none.has_value());
-    EXPECT_TRUE(none->empty());
+TEST(NodeExtras, KeepsClipHintsAndWarnsAboutBadOnes) {
+    const auto file = test::scratch_dir() / "doc.gltf";
+    auto model = load(file, kDoc);
+    ASSERT_TRUE(model);
+    expect_doc_hints(*model, file.string());
 }
 
-void put32(std::string& s, uint32_t v) {
-    char b[4];
-    std::memcpy(b, &v, 4);
-    s.append(b, 4);
+TEST(NodeExtras, HintsFromAGlb) {
+    const auto file = test::scratch_dir() / "doc.glb";
+    auto model = load(file, as_glb(kDoc));
+    ASSERT_TRUE(model);
+    expect_doc_hints(*model, file.string());
 }
 
-TEST(NodeExtras, ReadsTheJsonChunkOfAGlb) {
-    std::string json = kDoc;
-    while (json.size() % 4)
-        json += ' ';
-    const std::string bin(8, '\0');
-    std::string glb = "glTF";
-    put32(glb, 2);
-    put32(glb, uint32_t(12 + 8 + json.size() + 8 + bin.size()));
-    put32(glb, uint32_t(json.size()));
-    put32(glb, 0x4E4F534Au); // JSON
-    glb += json;
-    put32(glb, uint32_t(bin.size()));
-    put32(glb, 0x004E4942u); // BIN
-    glb += bin;
-    const auto dir = test::scratch_dir();
-    ASSERT_TRUE(file::write_atomic(dir / "doc.glb", glb).has_value());
-    auto hints = read_clip_hints(dir / "doc.glb");
-    ASSERT_TRUE(hints.has_value()) << hints.error().message;
-    EXPECT_EQ(hints->size(), 5u);
+TEST(NodeExtras, InstantiateAttachesTheHints) {
+    auto model = load(test::scratch_dir() / "doc.gltf", kDoc);
+    ASSERT_TRUE(model);
+    ecs::Registry reg;
+    const ecs::Entity root = instantiate(reg, model);
+    const auto& inst = reg.get<SceneInstance>(root);
+    ASSERT_EQ(inst.nodes.size(), 9u);
+    EXPECT_EQ(reg.count<AnimationHint>(), 5u);
+    for (int n : {2, 3, 4, 8})
+        EXPECT_FALSE(reg.has<AnimationHint>(inst.nodes[size_t(n)])) << "node " << n;
+    const auto& a = reg.get<AnimationHint>(inst.nodes[0]);
+    EXPECT_EQ(a.clip, "walk");
+    EXPECT_FLOAT_EQ(a.phase, 0.25f);
+    const auto& g = reg.get<AnimationHint>(inst.nodes[6]);
+    EXPECT_EQ(g.clip, "run");
+    EXPECT_FLOAT_EQ(g.phase, 0.75f);
 
-    // A JSON chunk that claims to run past the file.
-    std::string cut = glb.substr(0, 12 + 8 + 10);
-    ASSERT_TRUE(file::write_atomic(dir / "cut.glb", cut).has_value());
-    auto bad = read_clip_hints(dir / "cut.glb");
-    ASSERT_FALSE(bad.has_value());
-    EXPECT_NE(bad.error().message.find("cut.glb"), std::string::npos);
-    EXPECT_FALSE(read_clip_hints(dir / "missing.gltf").has_value());
+    // Switched off, the file's hints are ignored.
+    ecs::Registry off;
+    instantiate(off, model, {.animation_hints = false});
+    EXPECT_EQ(off.count<AnimationHint>(), 0u);
+}
+
+TEST(NodeExtras, HintOutsideTheDefaultSceneIsSkipped) {
+    std::string doc = kDoc;
+    doc.insert(doc.rfind('}'), R"(, "scenes": [{"nodes": [1, 3]}], "scene": 0)");
+    auto model = load(test::scratch_dir() / "scene.gltf", doc);
+    ASSERT_TRUE(model);
+    ecs::Registry reg;
+    const ecs::Entity root = instantiate(reg, model);
+    const auto& inst = reg.get<SceneInstance>(root);
+    EXPECT_EQ(reg.count<AnimationHint>(), 1u);
+    EXPECT_EQ(reg.get<AnimationHint>(inst.nodes[1]).clip, "idle");
+}
+
+TEST(NodeExtras, ExtrasThatAreNotJsonLoseOnlyTheirHint) {
+    // Only a Model written in code can hold such text; the importer's is always JSON.
+    auto model = std::make_shared<assets::Model>();
+    model->source = "coded.gltf";
+    model->nodes.resize(2);
+    model->nodes[0].name = "broken";
+    model->nodes[0].extras = R"({"clip": "walk", )";
+    model->nodes[1].extras = R"({"clip": "idle"})";
+    model->roots = {0, 1};
+    std::vector<std::string> warnings;
+    const auto h = clip_hints(*model, &warnings);
+    ASSERT_EQ(h.size(), 1u);
+    EXPECT_EQ(h[0].node, 1);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("coded.gltf: node 0 'broken'"), std::string::npos) << warnings[0];
+    ecs::Registry reg;
+    instantiate(reg, model);
+    EXPECT_EQ(reg.count<AnimationHint>(), 1u);
 }
 
 } // namespace

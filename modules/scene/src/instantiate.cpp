@@ -2,6 +2,7 @@
 #include "penumbra/scene/instantiate.hpp"
 
 #include "penumbra/core/log.hpp"
+#include "penumbra/scene/node_extras.hpp"
 
 #include <algorithm>
 
@@ -107,6 +108,11 @@ ecs::Entity instantiate(ecs::Registry& reg, std::shared_ptr<const assets::Model>
     log::debug("scene", "{}: instantiated {} nodes, {} geometry entities", m.source.string(),
                inst.topo_order.size(), inst.geometry.size());
     reg.emplace<SceneInstance>(root, std::move(inst));
+    // Per-character clips from the imported node extras (bad ones are warnings, never failures).
+    if (options.animation_hints) {
+        const auto hints = clip_hints(m);
+        if (!hints.empty()) attach_clip_hints(reg, root, hints, m.source.string());
+    }
     return root;
 }
 

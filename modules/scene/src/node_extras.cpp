@@ -1,15 +1,12 @@
 // Node extras → AnimationHint components.
 #include "penumbra/scene/node_extras.hpp"
 
-#include "penumbra/core/file.hpp"
+#include "penumbra/assets/extras.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
-#include <cstring>
 
 namespace penumbra::scene {
 namespace {
@@ -19,57 +16,44 @@ void warn(std::vector<std::string>* warnings, std::string message) {
     if (warnings) warnings->push_back(std::move(message));
 }
 
-uint32_t le32(const std::vector<uint8_t>& b, size_t at) {
-    uint32_t v = 0;
-    std::memcpy(&v, b.data() + at, 4); // glb is little-endian, like every target we build for
-    return v;
-}
-
-// The JSON chunk of a .glb (glTF 2.0 "Binary glTF Layout": 12-byte header, then chunks of
-// length, type, data; the first chunk is JSON).
-Result<std::string_view> glb_json(const std::vector<uint8_t>& b, const std::string& what) {
-    if (b.size() < 20)
-        return Error::make(Errc::ParseError, "{}: a .glb shorter than its headers", what);
-    const uint32_t length = le32(b, 12), type = le32(b, 16);
-    if (type != 0x4E4F534Au) // "JSON"
-        return Error::make(Errc::ParseError, "{}: the first .glb chunk is not JSON", what);
-    if (length > b.size() - 20)
-        return Error::make(Errc::ParseError, "{}: the .glb JSON chunk runs past the file", what);
-    return std::string_view(reinterpret_cast<const char*>(b.data()) + 20, length);
+// "node 4 'Hips'" (the name only when the node has one), like the importer's messages.
+std::string node_label(const assets::Model& m, size_t i) {
+    const std::string& n = m.nodes[i].name;
+    return n.empty() ? fmt::format("node {}", i) : fmt::format("node {} '{}'", i, n);
 }
 
 } // namespace
 
-Result<std::vector<NodeClipHint>> parse_clip_hints(std::string_view json, const std::string& what,
-                                                   std::vector<std::string>* warnings) {
-    nlohmann::json doc = nlohmann::json::parse(json, nullptr, /*allow_exceptions=*/false);
-    if (doc.is_discarded() || !doc.is_object())
-        return Error::make(Errc::ParseError, "{}: not a glTF JSON document", what);
+std::vector<NodeClipHint> clip_hints(const assets::Model& model,
+                                     std::vector<std::string>* warnings) {
+    const std::string what = model.source.string();
     std::vector<NodeClipHint> hints;
-    auto nodes = doc.find("nodes");
-    if (nodes == doc.end() || !nodes->is_array()) return hints;
-    for (size_t i = 0; i < nodes->size(); ++i) {
-        const nlohmann::json& node = (*nodes)[i];
-        if (!node.is_object()) continue;
-        auto extras = node.find("extras");
-        if (extras == node.end() || !extras->is_object()) continue;
-        auto clip = extras->find("clip");
-        if (clip == extras->end()) continue;
+    for (size_t i = 0; i < model.nodes.size(); ++i) {
+        if (model.nodes[i].extras.empty()) continue; // most nodes: skip the parse
+        auto parsed = assets::node_extras(model, int(i));
+        if (!parsed) { // only a Model built in code can get here
+            warn(warnings, parsed.error().message + ": no animation hint");
+            continue;
+        }
+        const nlohmann::json& extras = *parsed;
+        if (!extras.is_object()) continue;
+        auto clip = extras.find("clip");
+        if (clip == extras.end()) continue;
         if (!clip->is_string()) {
-            warn(warnings,
-                 fmt::format("{}: node {} has extras.clip that is not a string: ignored", what, i));
+            warn(warnings, fmt::format("{}: {} has extras.clip that is not a string: ignored", what,
+                                       node_label(model, i)));
             continue;
         }
         NodeClipHint h;
         h.node = int(i);
         h.clip = clip->get<std::string>();
-        auto phase = extras->find("phase");
-        if (phase != extras->end()) {
+        auto phase = extras.find("phase");
+        if (phase != extras.end()) {
             const double p = phase->is_number() ? phase->get<double>() : NAN;
             if (!std::isfinite(p)) {
-                warn(warnings, fmt::format("{}: node {} has extras.phase that is not a finite "
+                warn(warnings, fmt::format("{}: {} has extras.phase that is not a finite "
                                            "number: 0 is used",
-                                           what, i));
+                                           what, node_label(model, i)));
             } else {
                 h.phase = float(p - std::floor(p));  // wraps into [0, 1)
                 if (h.phase >= 1.0f) h.phase = 0.0f; // -1e-9 rounds up to 1 in float
@@ -78,21 +62,6 @@ Result<std::vector<NodeClipHint>> parse_clip_hints(std::string_view json, const 
         hints.push_back(std::move(h));
     }
     return hints;
-}
-
-Result<std::vector<NodeClipHint>> read_clip_hints(const std::filesystem::path& file,
-                                                  std::vector<std::string>* warnings) {
-    auto bytes = file::read_binary(file);
-    if (!bytes) return bytes.error();
-    const std::string what = file.string();
-    const auto& b = *bytes;
-    if (b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0) {
-        auto json = glb_json(b, what);
-        if (!json) return json.error();
-        return parse_clip_hints(*json, what, warnings);
-    }
-    return parse_clip_hints(std::string_view(reinterpret_cast<const char*>(b.data()), b.size()),
-                            what, warnings);
 }
 
 void attach_clip_hints(ecs::Registry& reg, ecs::Entity instance,

@@ -5,7 +5,6 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/scene/node_extras.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,14 +58,7 @@ Result<LoadedScene> load_scene_file(ecs::Registry& reg, const std::filesystem::p
     if (!model) return model.error();
     LoadedScene s;
     s.model = std::make_shared<const assets::Model>(std::move(*model));
-    s.instance = instantiate(reg, s.model);
-    // Node extras the importer does not keep: per-character clips (crowd.gltf). A file whose
-    // JSON cannot be read a second time still plays, as if it had no hints.
-    auto hints = read_clip_hints(file);
-    if (hints)
-        attach_clip_hints(reg, s.instance, *hints, file.string());
-    else
-        log::warn("scene", "{} (animation hints ignored)", hints.error().message);
+    s.instance = instantiate(reg, s.model); // also attaches the nodes' AnimationHints
     update_world_transforms(reg);
     pick_camera(reg, file.string(), camera_name, s);
     apply_light_overrides(reg, file.string(), ov);

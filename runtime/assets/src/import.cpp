@@ -85,6 +85,9 @@ Result<Model> load(const std::filesystem::path& path, const LoadOptions& options
     images.decode = options.load_images;
     images.file = file;
     loader.SetImageLoader(&load_image_callback, &images);
+    // Keeps each object's extras as JSON text too (Node::extras): tinygltf::Value drops nulls
+    // and empty objects and narrows integers to int.
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
 
     std::string err, warn;
     bool ok = false;

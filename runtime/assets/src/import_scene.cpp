@@ -194,6 +194,9 @@ Status import_nodes(ImportContext& ctx, Model& model) {
             }
         }
         n.children = gn.children;
+        // tinygltf re-serialises the parsed value (load() turns that on), so the text is valid
+        // JSON whatever the file held: a node's extras can never fail a load.
+        n.extras = gn.extras_json_string;
         model.nodes.push_back(std::move(n));
     }
 

@@ -6,9 +6,11 @@
 #include "penumbra/core/file.hpp"
 #include "penumbra/core/log.hpp"
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <sstream>
 
@@ -78,6 +80,39 @@ std::vector<float> flatten(const std::vector<V>& v) {
     return out;
 }
 
+// nlohmann::json → tinygltf::Value, which is what tinygltf serialises. Its writer drops nulls and
+// its integers are int, so larger integers go out as doubles (exact up to 2^53).
+tinygltf::Value to_value(const nlohmann::json& j) {
+    switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+        tinygltf::Value::Object o;
+        for (const auto& [key, v] : j.items())
+            o.emplace(key, to_value(v));
+        return tinygltf::Value(std::move(o));
+    }
+    case nlohmann::json::value_t::array: {
+        tinygltf::Value::Array a;
+        for (const auto& v : j)
+            a.push_back(to_value(v));
+        return tinygltf::Value(std::move(a));
+    }
+    case nlohmann::json::value_t::string:
+        return tinygltf::Value(j.get<std::string>());
+    case nlohmann::json::value_t::boolean:
+        return tinygltf::Value(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+        if (j.is_number_unsigned() ? j.get<uint64_t>() <= uint64_t(INT_MAX)
+                                   : (j.get<int64_t>() >= INT_MIN && j.get<int64_t>() <= INT_MAX))
+            return tinygltf::Value(int(j.get<int64_t>()));
+        return tinygltf::Value(j.get<double>());
+    case nlohmann::json::value_t::number_float:
+        return tinygltf::Value(j.get<double>());
+    default:
+        return tinygltf::Value(); // null (and discarded): left out by tinygltf's writer
+    }
+}
+
 const char* interpolation_name(Interpolation i) {
     switch (i) {
     case Interpolation::Step:
@@ -137,13 +172,14 @@ void write_primitive(Writer& w, const Primitive& p, tinygltf::Primitive& gp) {
     }
 }
 
-tinygltf::Model to_tinygltf(const Model& model) {
+Result<tinygltf::Model> to_tinygltf(const Model& model, const std::string& file) {
     tinygltf::Model gm;
     gm.asset.version = "2.0";
     gm.asset.generator = "Penumbra assets";
     Writer w(gm);
 
-    for (const Node& n : model.nodes) {
+    for (size_t ni = 0; ni < model.nodes.size(); ++ni) {
+        const Node& n = model.nodes[ni];
         tinygltf::Node gn;
         gn.name = n.name;
         gn.children = n.children;
@@ -161,6 +197,14 @@ tinygltf::Model to_tinygltf(const Model& model) {
             tinygltf::Value::Object ext;
             ext["light"] = tinygltf::Value(n.light);
             gn.extensions["KHR_lights_punctual"] = tinygltf::Value(std::move(ext));
+        }
+        if (!n.extras.empty()) {
+            auto extras = nlohmann::json::parse(n.extras, nullptr, /*allow_exceptions=*/false);
+            if (extras.is_discarded())
+                return Error::make(Errc::InvalidArgument,
+                                   "{}: node {} '{}' has extras that are not JSON", file, ni,
+                                   n.name);
+            gn.extras = to_value(extras);
         }
         gm.nodes.push_back(std::move(gn));
     }
@@ -302,7 +346,9 @@ Status save_gltf(const Model& model, const std::filesystem::path& file) {
                            "{}: save_gltf writes .gltf or .glb; the extension says neither",
                            file.string());
     try {
-        tinygltf::Model gm = to_tinygltf(model);
+        auto converted = to_tinygltf(model, file.string());
+        if (!converted) return converted.error();
+        tinygltf::Model& gm = *converted;
         tinygltf::TinyGLTF writer;
         if (binary) {
             std::ostringstream out;

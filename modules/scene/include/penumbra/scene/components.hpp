@@ -39,8 +39,8 @@ struct NodeRef {
 };
 
 // What the file asks a node's subtree to play: glTF node extras {"clip": name, "phase": 0..1}
-// (a character root in a crowd). scene_file.hpp's loader attaches it; the animation system's
-// add_default_animators() gives the subtree its own Animator starting at phase x duration.
+// (a character root in a crowd). instantiate() attaches it from the imported extras; the animation
+// system's add_default_animators() gives the subtree its own Animator starting at phase x duration.
 struct AnimationHint {
     std::string clip;
     float phase = 0.0f; // in [0, 1)

@@ -1,6 +1,7 @@
 // Turns an imported glTF model into entities: one per node (LocalTransform, WorldTransform,
-// Parent, Name, NodeRef, and CameraComponent / SphereLight where the node has them) and one per
-// mesh primitive with its WorldGeometry. Static geometry is baked to world space here, once.
+// Parent, Name, NodeRef, and CameraComponent / SphereLight / AnimationHint where the node has
+// them) and one per mesh primitive with its WorldGeometry. Static geometry is baked to world
+// space here, once.
 #pragma once
 
 #include "penumbra/scene/components.hpp"
@@ -22,6 +23,10 @@ struct SceneInstance {
 
 struct InstantiateOptions {
     glm::mat4 root_transform{1.0f};
+    // Put an AnimationHint on each node whose extras ask for a clip (node_extras.hpp), so the
+    // animation system gives that character its own Animator. Off: the file's hints are ignored
+    // and the whole model plays one clip.
+    bool animation_hints = true;
 };
 
 // Returns the instance entity (holding SceneInstance).

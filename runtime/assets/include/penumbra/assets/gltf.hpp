@@ -46,7 +46,8 @@ std::vector<int> parents_first_order(const Model& model);
 
 // Writes a Model as .glb (one binary file) or .gltf plus <stem>.bin beside it, chosen by the
 // extension. Images are stored as PNG inside the buffer; an image without pixels is written as a
-// 1x1 white placeholder. Lights go out as KHR_lights_punctual with extras.radius.
+// 1x1 white placeholder. Lights go out as KHR_lights_punctual with extras.radius; node extras are
+// written back (nulls left out). A node whose extras text is not JSON is an InvalidArgument.
 Status save_gltf(const Model& model, const std::filesystem::path& file);
 
 } // namespace penumbra::assets

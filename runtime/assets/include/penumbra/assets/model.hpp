@@ -35,6 +35,10 @@ struct Node {
     int camera = -1;
     int light = -1;                   // index into Model::lights (KHR_lights_punctual)
     std::vector<float> morph_weights; // default weights (node's, else the mesh's)
+    // The node's glTF "extras" as compact JSON text (any JSON value; empty when it has none), so
+    // that game data such as {"clip": "walk", "phase": 0.25} reaches the engine. Kept as text to
+    // keep this header free of a JSON library: node_extras() (extras.hpp) parses it.
+    std::string extras;
 };
 
 struct MorphTarget {
