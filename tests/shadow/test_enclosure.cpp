@@ -46,6 +46,8 @@ TEST(ShadowEnclosure, FastWindingEqualsTheSolidAngleReference) {
         for (const glm::vec3& v : c.mesh.positions)
             lo = glm::min(lo, v), hi = glm::max(hi, v);
         const glm::vec3 margin = 0.25f * (hi - lo);
+        TrianglePlanes planes;
+        compute_triangle_planes(caster.adjacency, caster.mesh.positions, planes);
         Rng rng(11);
         int inside = 0, mismatches = 0;
         const int n = 3000;
@@ -54,6 +56,9 @@ TEST(ShadowEnclosure, FastWindingEqualsTheSolidAngleReference) {
             const int fast = winding_number(caster.adjacency, caster.mesh.positions, p);
             const int ref = winding_number_reference(caster.adjacency, caster.mesh.positions, p);
             mismatches += fast != ref;
+            // The planes' bounds give the same answer as a pass over the positions.
+            EXPECT_EQ(light_inside_closed(caster.adjacency, caster.mesh.positions, p),
+                      light_inside_closed(caster.adjacency, caster.mesh.positions, planes, p));
             inside += ref != 0;
             EXPECT_GE(ref, 0) << c.name; // outward winding (+2 where the blob's parts overlap)
         }

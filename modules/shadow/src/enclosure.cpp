@@ -91,13 +91,26 @@ int winding_number_reference(const MeshAdjacency& adj, std::span<const glm::vec3
     return int(std::lround(sum / (4.0 * glm::pi<double>())));
 }
 
+namespace {
+bool inside_closed(const MeshAdjacency& adj, std::span<const glm::vec3> pos, glm::vec3 lo,
+                   glm::vec3 hi, glm::vec3 p) {
+    if (glm::any(glm::lessThan(p, lo)) || glm::any(glm::greaterThan(p, hi))) return false;
+    return winding_number(adj, pos, p) != 0;
+}
+} // namespace
+
 bool light_inside_closed(const MeshAdjacency& adj, std::span<const glm::vec3> pos, glm::vec3 p) {
     if (!is_closed(adj) || pos.empty()) return false;
     glm::vec3 lo = pos[0], hi = pos[0];
     for (const glm::vec3& v : pos)
         lo = glm::min(lo, v), hi = glm::max(hi, v);
-    if (glm::any(glm::lessThan(p, lo)) || glm::any(glm::greaterThan(p, hi))) return false;
-    return winding_number(adj, pos, p) != 0;
+    return inside_closed(adj, pos, lo, hi, p);
+}
+
+bool light_inside_closed(const MeshAdjacency& adj, std::span<const glm::vec3> pos,
+                         const TrianglePlanes& planes, glm::vec3 p) {
+    if (!is_closed(adj) || pos.empty()) return false;
+    return inside_closed(adj, pos, planes.lo, planes.hi, p);
 }
 
 } // namespace penumbra::shadow

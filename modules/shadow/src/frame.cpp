@@ -26,7 +26,8 @@ void run_light_shadow_job(const LightShadowJob& job) {
 
         Stopwatch sw;
         compute_facing(job.planes[c], job.light.centre, cs.lit);
-        cs.light_inside = light_inside_closed(adj, caster.positions, job.light.centre);
+        cs.light_inside =
+            light_inside_closed(adj, caster.positions, job.planes[c], job.light.centre);
         cs.silhouette.clear();
         if (opt.reference_silhouettes)
             cs.silhouette =

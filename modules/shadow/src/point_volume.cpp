@@ -15,7 +15,7 @@ uint32_t build_point_volume(const MeshAdjacency& adj, std::span<const glm::vec3>
                             PointVolumeScratch& s, std::vector<glm::vec4>& out, bool planes_ready) {
     if (!planes_ready) compute_triangle_planes(adj, pos, s.planes);
     compute_facing(s.planes, c, s.lit);
-    s.point_inside = light_inside_closed(adj, pos, c);
+    s.point_inside = light_inside_closed(adj, pos, s.planes, c);
     s.edges.clear();
     find_silhouette_edges(adj, s.lit, s.edges);
     append_shadow_volume(adj, pos, s.lit, s.point_inside, s.edges, c, out);

@@ -4,6 +4,7 @@
 
 #include "penumbra/core/check.hpp"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -36,6 +37,13 @@ void compute_triangle_planes(const MeshAdjacency& adj, std::span<const glm::vec3
         d[t] = p.w;
     }
     nx[n] = ny[n] = nz[n] = d[n] = 0.0f; // sentinel: never lit
+    // Bounds once per caster per frame, shared by every light's enclosure test.
+    glm::vec3 lo(0.0f), hi(0.0f);
+    if (!positions.empty()) lo = hi = positions[0];
+    for (const glm::vec3& v : positions)
+        lo = glm::min(lo, v), hi = glm::max(hi, v);
+    planes.lo = lo;
+    planes.hi = hi;
 }
 
 void compute_facing(const TrianglePlanes& planes, glm::vec3 light, std::vector<uint8_t>& lit) {

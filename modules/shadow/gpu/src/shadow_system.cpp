@@ -203,12 +203,7 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             const Caster& c = *w.caster;
             Stopwatch sil;
             compute_facing(c.planes, light.centre, w.lit);
-            // The caster's bounds first: most lights are nowhere near inside.
-            const glm::vec3 lc = light.centre;
-            w.light_inside = !c.bounds.empty() &&
-                             glm::all(glm::greaterThanEqual(lc, c.bounds.min)) &&
-                             glm::all(glm::lessThanEqual(lc, c.bounds.max)) &&
-                             light_inside_closed(c.adjacency, c.positions, lc);
+            w.light_inside = light_inside_closed(c.adjacency, c.positions, c.planes, light.centre);
             w.edges.clear(); // find_silhouette_edges appends; the pair's buffer lives on
             find_silhouette_edges(c.adjacency, w.lit, w.edges);
             chain_loops(c.adjacency, c.positions, light.centre, w.edges, w.loop_scratch, w.loops);

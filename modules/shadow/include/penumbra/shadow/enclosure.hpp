@@ -18,6 +18,7 @@
 #pragma once
 
 #include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/silhouette.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -42,5 +43,8 @@ int winding_number_reference(const MeshAdjacency& adjacency, std::span<const glm
 // The caps test: the caster is closed, p lies in its bounding box and winds inside it.
 bool light_inside_closed(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
                          glm::vec3 p);
+// The same with this frame's planes, whose bounds spare the pass over the positions.
+bool light_inside_closed(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
+                         const TrianglePlanes& planes, glm::vec3 p);
 
 } // namespace penumbra::shadow

@@ -64,6 +64,7 @@ inline bool faces_light(float nx, float ny, float nz, float d, glm::vec3 light) 
 // triangle_count + 1 entries: the last is the sentinel for open edges (all zero: never lit).
 struct TrianglePlanes {
     std::vector<float> nx, ny, nz, d;
+    glm::vec3 lo{0.0f}, hi{0.0f}; // bounds of the positions (for the enclosure test)
     size_t size() const { return d.size(); }
 };
 
