@@ -5,3 +5,6 @@ penumbra_library(shadow
           src/reference.cpp src/point_volume.cpp src/light_samples.cpp src/image_metrics.cpp
           src/hull_clip.cpp src/enclosure.cpp
   DEPS penumbra::core glm::glm)
+# The ray test's edge functions must negate exactly between the two triangles of an edge: no
+# fused multiply-add contraction there (GCC contracts by default on aarch64 or with -mfma).
+set_source_files_properties(src/enclosure.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

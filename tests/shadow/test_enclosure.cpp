@@ -86,13 +86,20 @@ TEST(ShadowEnclosure, RaysThroughEdgesAndVerticesCountOnce) {
     // Along a box edge line from outside: the ray grazes the box (y = z = 1).
     EXPECT_EQ(winding_number(c.adjacency, c.mesh.positions, {-3.0f, 1.0f, 1.0f}), 0);
     EXPECT_EQ(checked, 27);
-    // Reversed winding (an inside-out caster) winds -1 inside: still inside.
+    // Reversed winding (an inside-out caster: a room with inward normals, a mirrored instance)
+    // winds -1 around a point in it, which is outside the oriented solid: its light-facing caps
+    // stay, and they already darken everything outside (every face turns to the light).
     TestMesh inv = grid_box(glm::vec3(-1), glm::vec3(1), 2);
     for (size_t t = 0; t + 2 < inv.indices.size(); t += 3)
         std::swap(inv.indices[t], inv.indices[t + 1]);
     Caster ci(std::move(inv));
-    EXPECT_EQ(winding_number(ci.adjacency, ci.mesh.positions, {0.0f, 0.0f, 0.0f}), -1);
-    EXPECT_TRUE(light_inside_closed(ci.adjacency, ci.mesh.positions, {0.0f, 0.0f, 0.0f}));
+    const glm::vec3 light(0.3f, 0.1f, -0.2f);
+    EXPECT_EQ(winding_number(ci.adjacency, ci.mesh.positions, light), -1);
+    EXPECT_FALSE(light_inside_closed(ci.adjacency, ci.mesh.positions, light));
+    LightRun run;
+    run.run({&ci}, ShadowLight{light, 0.2f});
+    for (glm::vec3 p : {glm::vec3(5, 0, 0), glm::vec3(0, -6, 1), glm::vec3(-3, 4, 2)})
+        EXPECT_EQ(point_visibility(run.out, run.casters, p, false), 0.0f) << p.x << " " << p.y;
 }
 
 TEST(ShadowEnclosure, OpenCastersHaveNoInside) {

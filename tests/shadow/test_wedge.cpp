@@ -73,9 +73,8 @@ TEST(ShadowWedge, EveryPlaneContainsItsEdgeAndItsLightPoint) {
             EXPECT_NEAR(dist(w.right, w.b), 0.0f, tol);
             // f = c - r n on the front plane, b = c + r n on the back plane; for an edge whose
             // line passes through the light sphere r is bounded by the line's distance d.
-            float re = l.radius;
-            if (w.kind == WedgeKind::Edge)
-                re = std::min(re, glm::length(glm::cross(w.a - l.centre, w.edge_dir)));
+            const float re =
+                std::min(l.radius, glm::length(glm::cross(w.a - l.centre, w.edge_dir)));
             EXPECT_NEAR(dist(w.front, l.centre - re * w.quad_normal), 0.0f, tol);
             EXPECT_NEAR(dist(w.back, l.centre + re * w.quad_normal), 0.0f, tol);
             for (glm::vec4 p : {w.front, w.back, w.left, w.right})

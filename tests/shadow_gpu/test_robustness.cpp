@@ -20,6 +20,7 @@
 #include "testing/paths.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,10 @@ struct Scenario {
     double max_mae = 0.02;   // mean |wedges - reference| over receiver pixels, per light
     double max_gross = 0.01; // share of receiver pixels off by more than 0.5
     double max_lit = 1.0;    // mean wedge LI over the receivers (1: not checked)
+    // Pixels whose surface point this returns true for are left out: the outside of a caster
+    // that encloses the light, where the LI is ambiguous (a point on the cap) and N·L < 0
+    // darkens it in every method.
+    std::function<bool(glm::vec3)> skip = {};
 };
 
 struct Outcome {
@@ -86,6 +91,14 @@ protected:
             Outcome& oc = out[k];
             for (size_t i = 0; i < ref.size(); ++i) {
                 if (depth[i] <= 0.0f) continue;
+                if (s.skip) {
+                    // Top row first; reversed-Z depth is z_ndc (clip control zero to one).
+                    const int x = int(i % kW), y = int(i / kW);
+                    const glm::vec4 ndc(2.0f * (float(x) + 0.5f) / kW - 1.0f,
+                                        1.0f - 2.0f * (float(y) + 0.5f) / kH, depth[i], 1.0f);
+                    const glm::vec4 wp = view.inv_view_proj * ndc;
+                    if (s.skip(glm::vec3(wp) / wp.w)) continue;
+                }
                 if (!std::isfinite(w[k][i])) oc.finite = false;
                 const double a = std::clamp(double(w[k][i]) / 255.0, 0.0, 1.0);
                 const double b = std::clamp(double(ref[i]) / 255.0, 0.0, 1.0);
@@ -179,12 +192,14 @@ TEST_F(RobustnessTest, CameraInsideAPenumbraWithWedgesCrossingTheNearPlane) {
 
 // A light inside a closed caster sees only the caster's back faces: its volumes are capped by
 // them, reversed (enclosure.hpp), in the wedges and the reference alike, so everything outside
-// the sphere is dark. (Before, both let the back faces pass light and lit the whole scene.)
+// the sphere is dark. (Before, both let the back faces pass light and lit the whole scene.) The
+// sphere's own outside is left out of the comparison (see Scenario::skip).
 TEST_F(RobustnessTest, LightInsideACaster) {
     auto m = fixture(0.2f, 1);
     m->nodes[size_t(light_node(*m, 0))].local.translation = kSphere;
     Scenario s{"light inside the sphere", m, {0.0f, 3.2f, 6.0f}, {0, 0, 0}, 0.05f, 64};
     s.max_lit = 0.001;
+    s.skip = [](glm::vec3 p) { return glm::length(p - kSphere) < 0.6f + 0.01f; };
     check(s);
 }
 
@@ -266,7 +281,15 @@ TEST_F(RobustnessTest, LightMovingThroughACaster) {
                    128,
                    0.03,
                    0.02};
-        if (y > 0.4f && y < 1.4f) s.max_lit = 0.001;
+        if (y > 0.4f && y < 1.4f) {
+            s.max_lit = 0.001;
+            s.skip = [](glm::vec3 p) { // the fixture's box: half size 0.5, turned 0.6 about y
+                const glm::vec3 local = glm::inverse(glm::angleAxis(0.6f, glm::vec3(0, 1, 0))) *
+                                        (p - glm::vec3(-1.0f, 0.9f, 0.2f));
+                const glm::vec3 d = glm::abs(local);
+                return d.x < 0.51f && d.y < 0.51f && d.z < 0.51f;
+            };
+        }
         check(s);
     }
 }

@@ -42,7 +42,9 @@ int winding_number(const MeshAdjacency& adj, std::span<const glm::vec3> pos, glm
         glm::dvec3 v[3];
         glm::dvec2 q[3];
         for (int k = 0; k < 3; ++k) {
-            v[k] = glm::dvec3(pos[tri[k]]) - o; // exact: float differences fit a double
+            // Exact while the two floats are within 2^29 of each other in magnitude; the products
+            // below round, so a sign can only be wrong for rays within rounding of a vertex.
+            v[k] = glm::dvec3(pos[tri[k]]) - o;
             q[k] = {v[k].y, v[k].z};
         }
         // Quick reject: the ray (y = z = 0) misses the projected triangle's box.
@@ -95,7 +97,9 @@ namespace {
 bool inside_closed(const MeshAdjacency& adj, std::span<const glm::vec3> pos, glm::vec3 lo,
                    glm::vec3 hi, glm::vec3 p) {
     if (glm::any(glm::lessThan(p, lo)) || glm::any(glm::greaterThan(p, hi))) return false;
-    return winding_number(adj, pos, p) != 0;
+    // Positive only: an inside-out caster (a room modelled with inward normals, a mirrored
+    // instance) winds -1 around a light in it, and its light-facing caps are already right.
+    return winding_number(adj, pos, p) > 0;
 }
 } // namespace
 

@@ -28,12 +28,11 @@ void append_shadow_volume(const MeshAdjacency& adj, std::span<const glm::vec3> p
                           std::vector<glm::vec4>& out) {
     // Triangles hold input-vertex indices (representatives); silhouette edges hold welded ids.
     // Scaling about the point keeps the sides on the same rays (the shadow is unchanged) and
-    // moves the near cap just behind the lit surface it came from, which is then outside its own
-    // volume instead of z-fighting it. Inside a closed caster the caps are faces turned away from
-    // the point: they move just in front of their surface, which is then in shadow, as the
-    // wedges have it (and unlit anyway: it faces away).
-    const float scale = point_inside ? 0.999f : 1.001f;
-    auto away = [&](glm::vec3 v) { return c + (v - c) * scale; };
+    // moves the near cap just behind the surface it came from, which is then outside its own
+    // volume instead of z-fighting it. Inside a closed caster that surface is the caster's wall,
+    // whose inner side the light sees (lit, for a camera inside) and whose outer side faces away
+    // (dark by N·L whatever the LI says).
+    auto away = [&](glm::vec3 v) { return c + (v - c) * 1.001f; };
     const uint8_t cap = point_inside ? 0 : 1;
     for (uint32_t t = 0; t < adj.triangle_count; ++t) {
         if ((lit[t] != 0) != (cap != 0)) continue;

@@ -201,7 +201,9 @@ void make_planes(WedgeElement& el, const dvec3& c, double r) {
     // LI far from any penumbra; bounded by the grazing case (d = r, 45°) they stay a wedge. The
     // quad, and so the hard volume, is unchanged.
     const double d = glm::length(glm::cross(el.a - c, el.e)); // el.e is unit
-    const double re = el.kind == WedgeKind::Edge ? std::min(r, d) : r;
+    // Corner wedges too (their virtual edge's line): unclamped next to a clamped edge wedge they
+    // opened to 50-76° and their s mismatched it by up to 0.6 across the shared side plane.
+    const double re = std::min(r, d);
     dvec3 f = c - re * el.n;
     dvec3 b = c + re * el.n;
     dvec3 nf = normalize_or_zero(glm::cross(el.a - f, el.e));

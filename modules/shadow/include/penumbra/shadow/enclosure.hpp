@@ -40,7 +40,8 @@ int winding_number(const MeshAdjacency& adjacency, std::span<const glm::vec3> po
 int winding_number_reference(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
                              glm::vec3 p);
 
-// The caps test: the caster is closed, p lies in its bounding box and winds inside it.
+// The caps test: the caster is closed, p lies in its bounding box and the surface winds
+// positively around it (an inside-out caster, winding -1, keeps its light-facing caps).
 bool light_inside_closed(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
                          glm::vec3 p);
 // The same with this frame's planes, whose bounds spare the pass over the positions.

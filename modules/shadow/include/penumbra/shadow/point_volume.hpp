@@ -13,8 +13,7 @@
 // through the far cap (issue 4 item 5).
 //
 // A point inside a closed caster (enclosure.hpp) caps its volume with the triangles facing away
-// from it, reversed, so that they too face the point, and pulled a hair towards it (the caster's
-// outside, turned away from the light, is then in shadow); the sides are the same quads.
+// from it, reversed, so that they too face the point; the sides are the same quads.
 #pragma once
 
 #include "penumbra/shadow/adjacency.hpp"

@@ -41,7 +41,8 @@
 //  - Front and back planes pass through the edge and f = c - r·n, b = c + r·n (§4.1). Where the
 //    edge's line passes through the light sphere (distance d < r from c) no plane through it is
 //    tangent to the light and those planes would open towards a half-space: r is bounded by d
-//    there (the grazing case, 45° from the quad plane). The quad is unchanged (README).
+//    there (the grazing case, 45° from the quad plane), for corner wedges' virtual edges too.
+//    The quad is unchanged (README).
 //  - Edges (nearly) parallel to the light direction (§8): an edge within
 //    parallel_threshold_deg of the light ray through it is removed and its two neighbours are
 //    joined at the removed edge's endpoint nearer the light (both endpoints lie on almost the
