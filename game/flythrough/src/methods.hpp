@@ -24,7 +24,7 @@ Result<Method> parse_method(std::string_view text);
 
 // Sets the renderer's visibility pass and the ShadowSystem's build switches for `method`.
 // `lit_li` (for --dump-li): with method none, still fill every LI layer with 255 so the dump
-// reads "fully lit". Methods whose passes do not exist yet return Errc::Unsupported.
+// reads "fully lit".
 Result<std::unique_ptr<MethodSetup>> configure_method(const Method& method,
                                                       shadow::ShadowSystem& shadows,
                                                       render::Renderer& renderer,

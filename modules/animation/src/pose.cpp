@@ -8,21 +8,36 @@ namespace penumbra::animation {
 
 using assets::Model;
 
+void rest_node_weights(const Model& model, int node, std::vector<float>& out) {
+    const assets::Node& n = model.nodes[size_t(node)];
+    if (!n.morph_weights.empty()) {
+        out.assign(n.morph_weights.begin(), n.morph_weights.end());
+        return;
+    }
+    // glTF: without default weights every target starts at weight 0.
+    size_t targets = 0;
+    if (n.mesh >= 0 && size_t(n.mesh) < model.meshes.size())
+        for (const auto& prim : model.meshes[size_t(n.mesh)].primitives)
+            targets = std::max(targets, prim.morph_targets.size());
+    out.assign(targets, 0.0f);
+}
+
+void reset_slot(const assets::Node& node, assets::Transform& local, std::span<float> w) {
+    local = node.local;
+    const auto& rest = node.morph_weights;
+    if (rest.size() == w.size())
+        std::copy(rest.begin(), rest.end(), w.begin()); // no allocation
+    else
+        std::fill(w.begin(), w.end(), 0.0f); // zeros made by rest_node_weights
+}
+
 Pose rest_pose(const Model& model) {
     Pose pose;
     pose.local.reserve(model.nodes.size());
     pose.weights.resize(model.nodes.size());
     for (size_t i = 0; i < model.nodes.size(); ++i) {
-        const assets::Node& node = model.nodes[i];
-        pose.local.push_back(node.local);
-        pose.weights[i] = node.morph_weights;
-        if (pose.weights[i].empty() && node.mesh >= 0 && size_t(node.mesh) < model.meshes.size()) {
-            // glTF: without default weights every target starts at weight 0.
-            size_t targets = 0;
-            for (const auto& prim : model.meshes[size_t(node.mesh)].primitives)
-                targets = std::max(targets, prim.morph_targets.size());
-            pose.weights[i].assign(targets, 0.0f);
-        }
+        pose.local.push_back(model.nodes[i].local);
+        rest_node_weights(model, int(i), pose.weights[i]);
     }
     return pose;
 }
@@ -31,15 +46,8 @@ static void reset_to_rest(const Model& model, Pose& pose) {
     PENUMBRA_CHECK(pose.local.size() == model.nodes.size() &&
                        pose.weights.size() == model.nodes.size(),
                    "pose does not have the model's shape (make it with rest_pose)");
-    for (size_t i = 0; i < model.nodes.size(); ++i) {
-        pose.local[i] = model.nodes[i].local;
-        const auto& rest = model.nodes[i].morph_weights;
-        auto& w = pose.weights[i];
-        if (rest.size() == w.size())
-            std::copy(rest.begin(), rest.end(), w.begin()); // no allocation
-        else
-            std::fill(w.begin(), w.end(), 0.0f); // zeros made by rest_pose
-    }
+    for (size_t i = 0; i < model.nodes.size(); ++i)
+        reset_slot(model.nodes[i], pose.local[i], pose.weights[i]);
 }
 
 void sample_clip(const Model& model, int animation, float time, Pose& pose,

@@ -96,27 +96,13 @@ ClipBinding bind_clip(const Model& model, int animation, const NodeScope& scope)
     return b;
 }
 
-// Default morph weights of one node (glTF: zeros when the node and mesh give none).
-static void rest_weights(const Model& model, int node, std::vector<float>& w) {
-    const assets::Node& n = model.nodes[size_t(node)];
-    if (!n.morph_weights.empty()) {
-        w.assign(n.morph_weights.begin(), n.morph_weights.end());
-        return;
-    }
-    size_t targets = 0;
-    if (n.mesh >= 0 && size_t(n.mesh) < model.meshes.size())
-        for (const auto& prim : model.meshes[size_t(n.mesh)].primitives)
-            targets = std::max(targets, prim.morph_targets.size());
-    w.assign(targets, 0.0f);
-}
-
 Pose rest_pose(const Model& model, const NodeScope& scope) {
     Pose pose;
     pose.local.reserve(scope.size());
     pose.weights.resize(scope.size());
     for (size_t i = 0; i < scope.size(); ++i) {
         pose.local.push_back(model.nodes[size_t(scope.nodes[i])].local);
-        rest_weights(model, scope.nodes[i], pose.weights[i]);
+        rest_node_weights(model, scope.nodes[i], pose.weights[i]);
     }
     return pose;
 }
@@ -128,15 +114,8 @@ void sample_clip(const Model& model, const ClipBinding& b, const NodeScope& scop
     PENUMBRA_CHECK(pose.local.size() == scope.size() && pose.weights.size() == scope.size(),
                    "pose does not have the scope's shape (make it with rest_pose(model, scope))");
     PENUMBRA_CHECK(b.channels.size() == b.slots.size(), "binding channels and slots differ");
-    for (size_t i = 0; i < scope.size(); ++i) {
-        const assets::Node& n = model.nodes[size_t(scope.nodes[i])];
-        pose.local[i] = n.local;
-        auto& w = pose.weights[i];
-        if (n.morph_weights.size() == w.size())
-            std::copy(n.morph_weights.begin(), n.morph_weights.end(), w.begin()); // no allocation
-        else
-            std::fill(w.begin(), w.end(), 0.0f);
-    }
+    for (size_t i = 0; i < scope.size(); ++i)
+        reset_slot(model.nodes[size_t(scope.nodes[i])], pose.local[i], pose.weights[i]);
     const assets::Animation& anim = model.animations[size_t(b.animation)];
     for (size_t k = 0; k < b.channels.size(); ++k) {
         PENUMBRA_CHECK(b.channels[k] >= 0 && size_t(b.channels[k]) < anim.channels.size() &&

@@ -25,6 +25,12 @@ struct Pose {
 // targets but no default weights gets zeros, as glTF says).
 Pose rest_pose(const assets::Model& model);
 
+// One node's rest state, shared by whole-model and scoped poses (scope.hpp): its default morph
+// weights (zeros for every target when it gives none), and a pose slot reset to them and to its
+// own TRS without allocating (weights of the shape rest_node_weights made).
+void rest_node_weights(const assets::Model& model, int node, std::vector<float>& out);
+void reset_slot(const assets::Node& node, assets::Transform& local, std::span<float> weights);
+
 // Overwrites `pose` (which has the model's shape, from rest_pose) with the rest pose and then
 // with every channel of the animation at `time`. Nodes without channels keep their rest TRS.
 void sample_clip(const assets::Model& model, int animation, float time, Pose& pose,
