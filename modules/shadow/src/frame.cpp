@@ -7,6 +7,20 @@
 
 namespace penumbra::shadow {
 
+void caster_silhouette(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
+                       const TrianglePlanes& planes, glm::vec3 light, bool reference,
+                       LoopScratch& scratch, std::vector<uint8_t>& lit, bool& light_inside,
+                       std::vector<SilhouetteEdge>& edges, SilhouetteLoops& loops) {
+    compute_facing(planes, light, lit);
+    light_inside = light_inside_closed(adj, positions, planes, light);
+    edges.clear(); // find_silhouette_edges appends; the caller's buffer lives on
+    if (reference)
+        edges = find_silhouette_edges_reference(adj, positions, light);
+    else
+        find_silhouette_edges(adj, lit, edges);
+    chain_loops(adj, positions, light, edges, scratch, loops);
+}
+
 void run_light_shadow_job(const LightShadowJob& job) {
     PENUMBRA_CHECK(job.options && job.scratch && job.output, "incomplete light shadow job");
     PENUMBRA_CHECK(job.planes.size() == job.casters.size(), "one plane set per caster");
@@ -25,17 +39,9 @@ void run_light_shadow_job(const LightShadowJob& job) {
         CasterShadow& cs = out.casters[c];
 
         Stopwatch sw;
-        compute_facing(job.planes[c], job.light.centre, cs.lit);
-        cs.light_inside =
-            light_inside_closed(adj, caster.positions, job.planes[c], job.light.centre);
-        cs.silhouette.clear();
-        if (opt.reference_silhouettes)
-            cs.silhouette =
-                find_silhouette_edges_reference(adj, caster.positions, job.light.centre);
-        else
-            find_silhouette_edges(adj, cs.lit, cs.silhouette);
-        chain_loops(adj, caster.positions, job.light.centre, cs.silhouette, job.scratch->loops,
-                    cs.loops);
+        caster_silhouette(adj, caster.positions, job.planes[c], job.light.centre,
+                          opt.reference_silhouettes, job.scratch->loops, cs.lit, cs.light_inside,
+                          cs.silhouette, cs.loops);
         out.silhouette_edges += uint32_t(cs.silhouette.size());
         out.timings.silhouette_ms += sw.elapsed_ms();
 

@@ -8,7 +8,7 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/enclosure.hpp"
+#include "penumbra/shadow/frame.hpp"
 #include "penumbra/shadow/li_eval.hpp"
 #include "penumbra/shadow/point_volume.hpp"
 #include "penumbra/shadow/visibility.hpp"
@@ -202,11 +202,8 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs, glm::vec3 eye, fl
             const ShadowLight& light = lights[w.light];
             const Caster& c = *w.caster;
             Stopwatch sil;
-            compute_facing(c.planes, light.centre, w.lit);
-            w.light_inside = light_inside_closed(c.adjacency, c.positions, c.planes, light.centre);
-            w.edges.clear(); // find_silhouette_edges appends; the pair's buffer lives on
-            find_silhouette_edges(c.adjacency, w.lit, w.edges);
-            chain_loops(c.adjacency, c.positions, light.centre, w.edges, w.loop_scratch, w.loops);
+            caster_silhouette(c.adjacency, c.positions, c.planes, light.centre, false,
+                              w.loop_scratch, w.lit, w.light_inside, w.edges, w.loops);
             w.silhouette_ms = sil.elapsed_ms();
             Stopwatch wed;
             w.out.clear();

@@ -79,6 +79,15 @@ struct LightShadowJob {
 
 void run_light_shadow_job(const LightShadowJob& job);
 
+// One caster seen from one light [§3, §8], into reused buffers: facing per triangle, whether the
+// light is inside it (enclosure.hpp), the silhouette edges (`edges` is overwritten; the plain
+// reference pass when `reference`) and their loops. What run_light_shadow_job and the
+// ShadowSystem's per-(light, caster) work both do before the wedges.
+void caster_silhouette(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
+                       const TrianglePlanes& planes, glm::vec3 light, bool reference,
+                       LoopScratch& scratch, std::vector<uint8_t>& lit, bool& light_inside,
+                       std::vector<SilhouetteEdge>& edges, SilhouetteLoops& loops);
+
 // Everything a frame reuses.
 struct ShadowFrame {
     std::vector<TrianglePlanes> planes; // per caster
