@@ -9,7 +9,15 @@
 namespace penumbra::scene {
 namespace {
 
-void bake(WorldGeometry& g, const assets::Primitive& prim, const glm::mat4& world) {
+// World-space positions and normals of a primitive under `world`; the indices follow the
+// matrix's handedness unless `skinned` (the node's matrix does not place a skinned mesh).
+void bake(WorldGeometry& g, const assets::Primitive& prim, const glm::mat4& world,
+          bool skinned = false) {
+    if (skinned) {
+        if (g.indices.empty()) g.indices = prim.indices;
+    } else {
+        follow_handedness(g, prim.indices, world);
+    }
     glm::mat3 normal_m = glm::transpose(glm::inverse(glm::mat3(world)));
     g.positions.resize(prim.positions.size());
     g.normals.resize(prim.normals.size());
@@ -86,13 +94,12 @@ ecs::Entity instantiate(ecs::Registry& reg, std::shared_ptr<const assets::Model>
             if (prim.positions.empty() || prim.indices.empty()) continue;
             ecs::Entity g = reg.create();
             WorldGeometry geo;
-            geo.indices = prim.indices;
             geo.uvs = prim.uvs;
             geo.model = model;
             geo.material = prim.material;
-            bake(geo, prim, world[size_t(ni)]);
             bool skinned = n.skin >= 0 && prim.influence_sets() > 0;
             bool morphed = !prim.morph_targets.empty();
+            bake(geo, prim, world[size_t(ni)], skinned);
             if (skinned || morphed) {
                 geo.dynamic = true;
                 reg.emplace<DeformedMesh>(
@@ -136,6 +143,18 @@ void update_world_transforms(ecs::Registry& reg) {
         rm.baked = w;
         bake(geo, rm.model->meshes[size_t(rm.mesh)].primitives[size_t(rm.primitive)], w);
     });
+}
+
+void follow_handedness(WorldGeometry& g, std::span<const uint32_t> indices,
+                       const glm::mat4& world) {
+    const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+    if (g.indices.size() == indices.size() && mirrored == g.mirrored) return;
+    g.indices.assign(indices.begin(), indices.end());
+    if (mirrored)
+        for (size_t t = 0; t + 2 < g.indices.size(); t += 3)
+            std::swap(g.indices[t + 1], g.indices[t + 2]);
+    g.mirrored = mirrored;
+    ++g.topology_version;
 }
 
 std::optional<ecs::Entity> find_camera(ecs::Registry& reg, std::string_view name) {

@@ -97,8 +97,9 @@ namespace {
 bool inside_closed(const MeshAdjacency& adj, std::span<const glm::vec3> pos, glm::vec3 lo,
                    glm::vec3 hi, glm::vec3 p) {
     if (glm::any(glm::lessThan(p, lo)) || glm::any(glm::greaterThan(p, hi))) return false;
-    // Positive only: an inside-out caster (a room modelled with inward normals, a mirrored
-    // instance) winds -1 around a light in it, and its light-facing caps are already right.
+    // Positive only: an inside-out caster (a room modelled with inward normals; mirrored
+    // instances are rewound by the scene) winds -1 around a light in it, and its light-facing
+    // caps are already right.
     return winding_number(adj, pos, p) > 0;
 }
 } // namespace

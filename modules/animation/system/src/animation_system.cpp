@@ -222,6 +222,7 @@ void SkinningSystem::update(ecs::Registry& reg, JobSystem& jobs) {
                 skin_reference(prim, joints_, in, out, options_);
         } else {
             transform_rigid(world_[size_t(d.node)], in, out);
+            scene::follow_handedness(g, prim.indices, world_[size_t(d.node)]);
         }
         g.bounds = scene::Aabb::of(g.positions);
         ++g.version;

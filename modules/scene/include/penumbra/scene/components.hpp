@@ -73,6 +73,12 @@ struct WorldGeometry {
     Aabb bounds;
     uint64_t version = 1;          // bumped whenever positions or normals change
     uint64_t topology_version = 1; // bumped when indices change (adjacency must be rebuilt)
+    // The world matrix mirrors (negative determinant), so `indices` are the primitive's with
+    // every triangle's winding reversed: world-space triangles stay counter-clockwise seen from
+    // outside, as glTF defines winding by that determinant (the shadow module's facing,
+    // silhouettes and caps rely on it). Rigid meshes only: a skinned mesh's node transform is
+    // ignored and its winding kept.
+    bool mirrored = false;
     bool casts_shadows = true;
     bool dynamic = false; // rewritten every frame (skinned)
 };

@@ -7,6 +7,7 @@
 #include "penumbra/scene/components.hpp"
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace penumbra::scene {
@@ -36,6 +37,11 @@ ecs::Entity instantiate(ecs::Registry& reg, std::shared_ptr<const assets::Model>
 // Recomputes WorldTransform for every node of every instance, parents first, and re-bakes static
 // geometry whose node moved (rigid node animation).
 void update_world_transforms(ecs::Registry& reg);
+
+// Makes g.indices the primitive's `indices`, every triangle reversed when `world` mirrors
+// (WorldGeometry::mirrored), bumping topology_version when they change. For geometry placed by
+// a node's matrix (rigid and morph-only meshes), called whenever that matrix is applied.
+void follow_handedness(WorldGeometry& g, std::span<const uint32_t> indices, const glm::mat4& world);
 
 // The camera entity whose node is named `name`, if any.
 std::optional<ecs::Entity> find_camera(ecs::Registry& reg, std::string_view name);
