@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -62,6 +63,16 @@ bool finite(const glm::vec3& v) {
 }
 bool finite(const glm::vec4& v) {
     return finite(glm::vec3(v)) && std::isfinite(v.w);
+}
+// Non-zero when a component is infinite or NaN (all exponent bits set). Integer ORs, unlike a
+// chain of float tests, can be reordered and vectorised: one branch for the dozen vectors a
+// wedge stores instead of one per component.
+template <int N>
+uint32_t non_finite_bits(const glm::vec<N, float>& v) {
+    uint32_t bad = 0;
+    for (int i = 0; i < N; ++i)
+        bad |= uint32_t((std::bit_cast<uint32_t>(v[i]) & 0x7f800000u) == 0x7f800000u);
+    return bad;
 }
 
 // §8: an edge (nearly) parallel to the light ray through its midpoint, or of zero length.
@@ -513,10 +524,11 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
         // outline are rejected by one dot product.
         if (corners && glm::dot(prev.n, cur.n) < cos_min_turn) {
             dvec3 axis = normalize_or_zero(c - P[i]);
-            double theta =
-                std::atan2(glm::dot(glm::cross(prev.n, cur.n), axis), glm::dot(prev.n, cur.n));
-            const bool reflex = theta < 0.0;
-            if (reflex && !opt.reflex_corner_wedges) theta = 0.0;
+            const double turn_sin = glm::dot(glm::cross(prev.n, cur.n), axis);
+            // A reflex turn (negative) gets no fan unless asked: decided before the atan2.
+            const double theta = turn_sin < 0.0 && !opt.reflex_corner_wedges
+                                     ? 0.0
+                                     : std::atan2(turn_sin, glm::dot(prev.n, cur.n));
             if (std::abs(theta) >= min_turn && std::cos(theta) >= kFoldCosine) {
                 // The virtual edges turn with the quad normal around the light ray through the
                 // vertex, and their slope along that ray goes from the arriving edge's to the
@@ -642,9 +654,13 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
         w.right_fallback = jr.fallback;
         if (s.cuts[j].has_left) w.cut_left = to_float(s.cuts[j].left);
         if (s.cuts[j].has_right) w.cut_right = to_float(s.cuts[j].right);
-        if (!(finite(w.front) && finite(w.back) && finite(w.left) && finite(w.right) &&
-              finite(w.quad) && finite(w.edge) && finite(w.cut_left) && finite(w.cut_right) &&
-              finite(w.left_dir) && finite(w.right_dir) && finite(w.edge_dir) &&
+        const uint32_t bad = non_finite_bits(w.front) | non_finite_bits(w.back) |
+                             non_finite_bits(w.left) | non_finite_bits(w.right) |
+                             non_finite_bits(w.quad) | non_finite_bits(w.edge) |
+                             non_finite_bits(w.cut_left) | non_finite_bits(w.cut_right) |
+                             non_finite_bits(w.left_dir) | non_finite_bits(w.right_dir) |
+                             non_finite_bits(w.edge_dir);
+        if (!(bad == 0 &&
               glm::vec3(w.front) != glm::vec3(0.0f) && glm::vec3(w.back) != glm::vec3(0.0f) &&
               glm::vec3(w.left) != glm::vec3(0.0f) && glm::vec3(w.right) != glm::vec3(0.0f))) {
             ++st.dropped_non_finite;
@@ -663,14 +679,25 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
                         uint32_t(clip_hull_to_box(hull, opt.receivers_min, opt.receivers_max));
                 w.crossed_front = hull.crossed_front;
                 w.crossed_back = hull.crossed_back;
+                // Sized once and written field by field: a GpuWedgeVertex built whole on the
+                // stack and copied costs a store-forwarding stall per vertex (18 % of this
+                // function in perf).
                 const uint32_t base = uint32_t(out.hull_vertices.size());
-                for (uint32_t v = 0; v < hull.vertex_count; ++v)
-                    out.hull_vertices.push_back(GpuWedgeVertex{hull.vertices[v], index});
-                for (uint32_t t = 0; t < hull.triangle_count; ++t) {
-                    for (int k = 0; k < 3; ++k)
-                        out.hull_indices.push_back(base + hull.triangles[t][k]);
-                    out.hull_faces.push_back(uint8_t(hull.faces[t]));
+                out.hull_vertices.resize(base + hull.vertex_count);
+                for (uint32_t v = 0; v < hull.vertex_count; ++v) {
+                    out.hull_vertices[base + v].position = hull.vertices[v];
+                    out.hull_vertices[base + v].wedge = index;
                 }
+                const size_t first = out.hull_indices.size();
+                out.hull_indices.resize(first + 3 * size_t(hull.triangle_count));
+                uint32_t* idx = out.hull_indices.data() + first;
+                for (uint32_t t = 0; t < hull.triangle_count; ++t)
+                    for (int k = 0; k < 3; ++k)
+                        *idx++ = base + hull.triangles[t][k];
+                const size_t face0 = out.hull_faces.size();
+                out.hull_faces.resize(face0 + hull.triangle_count);
+                for (uint32_t t = 0; t < hull.triangle_count; ++t)
+                    out.hull_faces[face0 + t] = uint8_t(hull.faces[t]);
                 st.hull_triangles += hull.triangle_count;
             } else {
                 ++st.hull_failures;
