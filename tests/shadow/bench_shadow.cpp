@@ -102,8 +102,10 @@ void BM_Silhouette_Reference(benchmark::State& s) {
 BENCHMARK(BM_Silhouette_Fast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Silhouette_Reference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Wedges, packing and hulls for one light from precomputed loops.
-void wedges(benchmark::State& state, bool hulls) {
+// Wedges, packing and hulls for one light from precomputed loops. Clipped: the hulls cut to a
+// receiver box around the caster as ShadowSystem does every frame (WedgeOptions::clip_hulls).
+enum class Hulls { None, Infinite, Clipped };
+void wedges(benchmark::State& state, Hulls hulls) {
     const Fixture& f = fixture(int(state.range(0)));
     struct Loops {
         SilhouetteLoops loops;
@@ -120,7 +122,10 @@ void wedges(benchmark::State& state, bool hulls) {
         chain_loops(f.adjacency, f.frames[k], f.light.centre, edges, ls, per_frame[k].loops);
     }
     WedgeOptions opt;
-    opt.build_hulls = hulls;
+    opt.build_hulls = hulls != Hulls::None;
+    opt.clip_hulls = hulls == Hulls::Clipped;
+    opt.receivers_min = glm::vec3(-6.0f);
+    opt.receivers_max = glm::vec3(6.0f);
     WedgeScratch scratch;
     WedgeOutput out;
     size_t i = 0;
@@ -133,15 +138,20 @@ void wedges(benchmark::State& state, bool hulls) {
     state.counters["wedges"] = double(out.wedges.size());
     state.counters["corner_wedges"] = double(out.stats.corner_wedges);
     state.counters["hull_tris"] = double(out.stats.hull_triangles);
+    state.counters["clipped"] = double(out.stats.hulls_clipped);
 }
 void BM_Wedges(benchmark::State& s) {
-    wedges(s, true);
+    wedges(s, Hulls::Infinite);
 }
 void BM_Wedges_NoHulls(benchmark::State& s) {
-    wedges(s, false);
+    wedges(s, Hulls::None);
+}
+void BM_Wedges_Clipped(benchmark::State& s) {
+    wedges(s, Hulls::Clipped);
 }
 BENCHMARK(BM_Wedges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Wedges_NoHulls)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Wedges_Clipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Everything one light costs on one thread: planes + facing + silhouette + loops + wedges.
 void light_total(benchmark::State& state, bool reference) {

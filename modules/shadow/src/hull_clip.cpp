@@ -27,7 +27,10 @@ float box_margin(glm::vec3 lo, glm::vec3 hi) {
 
 } // namespace
 
-bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane) {
+namespace {
+
+// hull_clip_plane with the box's margin given (clip_hull_to_box computes it once for all cuts).
+bool clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, float box_m, glm::vec4& plane) {
     if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return false;
     glm::vec3 sum(0.0f);
     uint32_t rays = 0;
@@ -47,68 +50,94 @@ bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec
     float far = 0.0f;
     for (int k = 0; k < 3; ++k)
         far += m[k] > 0.0f ? m[k] * hi[k] : m[k] * lo[k];
-    const float margin = 2.0f * box_margin(lo, hi) + 1e-4f * std::abs(far);
+    const float margin = 2.0f * box_m + 1e-4f * std::abs(far);
     plane = glm::vec4(m, -(far + margin));
     return std::isfinite(plane.w);
+}
+
+} // namespace
+
+bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane) {
+    return clip_plane(hull, lo, hi, box_margin(lo, hi), plane);
 }
 
 namespace {
 
 // The hull as convex face polygons while it is cut: a cut keeps one polygon per face (no
 // triangle splitting), so seven cuts add at most seven faces and the final fan triangulation
-// has the fewest triangles.
+// has the fewest triangles. Cuts append their new vertices and mark the removed ones dead, so
+// indices stay valid and nothing is copied but the faces.
 struct PolyHull {
     static constexpr uint32_t kMaxVertices = 40, kMaxFaces = 24, kMaxFaceVertices = 16;
     struct Face {
         std::array<uint8_t, kMaxFaceVertices> v;
-        uint32_t count = 0;
-        WedgeFace face = WedgeFace::Far;
+        uint32_t count;
+        WedgeFace face;
     };
     std::array<glm::vec4, kMaxVertices> vertices;
+    std::array<bool, kMaxVertices> alive; // used by a face (cut away ones stay in the list)
     uint32_t vertex_count = 0;
     std::array<Face, kMaxFaces> faces;
     uint32_t face_count = 0;
 };
 
-PolyHull to_polygons(const WedgeHull& h) {
-    PolyHull p;
-    for (uint32_t i = 0; i < h.vertex_count; ++i)
-        p.vertices[p.vertex_count++] = h.vertices[i];
-    for (uint32_t t = 0; t < h.triangle_count && t < PolyHull::kMaxFaces; ++t) {
+void to_polygons(const WedgeHull& h, PolyHull& p) {
+    p.vertex_count = 0;
+    for (uint32_t i = 0; i < h.vertex_count; ++i) {
+        p.vertices[p.vertex_count] = h.vertices[i];
+        p.alive[p.vertex_count++] = false;
+    }
+    // build_wedge_hull writes each convex face as a fan of consecutive triangles: rejoin them,
+    // so a quad is clipped once (and comes out as one polygon, not two).
+    p.face_count = 0;
+    for (uint32_t t = 0; t < h.triangle_count; ++t) {
+        const uint8_t* tri = h.triangles[t];
+        if (p.face_count > 0) {
+            PolyHull::Face& last = p.faces[p.face_count - 1];
+            if (last.face == h.faces[t] && last.v[0] == tri[0] &&
+                last.v[last.count - 1] == tri[1] && last.count < PolyHull::kMaxFaceVertices) {
+                p.alive[last.v[last.count++] = tri[2]] = true;
+                continue;
+            }
+        }
+        if (p.face_count == PolyHull::kMaxFaces) break;
         PolyHull::Face& f = p.faces[p.face_count++];
-        f.v = {h.triangles[t][0], h.triangles[t][1], h.triangles[t][2]};
+        for (int k = 0; k < 3; ++k)
+            p.alive[f.v[k] = tri[k]] = true;
         f.count = 3;
         f.face = h.faces[t];
     }
-    return p;
 }
 
 bool to_triangles(const PolyHull& p, WedgeHull& h) {
-    WedgeHull out;
-    out.crossed_front = h.crossed_front;
-    out.crossed_back = h.crossed_back;
-    // Only the vertices faces use (the cut ones are gone), renumbered.
+    // Only the vertices faces use, renumbered in order of first use; written straight into h
+    // once everything is known to fit.
     std::array<uint8_t, PolyHull::kMaxVertices> remap;
     remap.fill(0xff);
-    for (uint32_t f = 0; f < p.face_count; ++f)
+    uint32_t vertices = 0, triangles = 0;
+    for (uint32_t f = 0; f < p.face_count; ++f) {
         for (uint32_t k = 0; k < p.faces[f].count; ++k) {
             const uint8_t v = p.faces[f].v[k];
             if (remap[v] != 0xff) continue;
-            if (out.vertex_count == limits::kMaxHullVertices) return false;
-            remap[v] = uint8_t(out.vertex_count);
-            out.vertices[out.vertex_count++] = p.vertices[v];
+            if (vertices == limits::kMaxHullVertices) return false;
+            remap[v] = uint8_t(vertices++);
         }
+        triangles += p.faces[f].count - 2;
+    }
+    if (triangles > limits::kMaxHullTriangles) return false;
+    for (uint32_t v = 0; v < p.vertex_count; ++v)
+        if (remap[v] != 0xff) h.vertices[remap[v]] = p.vertices[v];
+    h.vertex_count = vertices;
+    h.triangle_count = 0;
     for (uint32_t f = 0; f < p.face_count; ++f) {
         const PolyHull::Face& face = p.faces[f];
         for (uint32_t k = 1; k + 1 < face.count; ++k) {
-            if (out.triangle_count == limits::kMaxHullTriangles) return false;
-            out.triangles[out.triangle_count][0] = remap[face.v[0]];
-            out.triangles[out.triangle_count][1] = remap[face.v[k]];
-            out.triangles[out.triangle_count][2] = remap[face.v[k + 1]];
-            out.faces[out.triangle_count++] = face.face;
+            h.triangles[h.triangle_count][0] = remap[face.v[0]];
+            h.triangles[h.triangle_count][1] = remap[face.v[k]];
+            h.triangles[h.triangle_count][2] = remap[face.v[k + 1]];
+            h.faces[h.triangle_count++] = face.face;
         }
     }
-    h = out;
     return true;
 }
 
@@ -117,15 +146,10 @@ bool to_triangles(const PolyHull& p, WedgeHull& h) {
 // not strictly outside (the cut hull would be unbounded), or when the result would not fit.
 bool clip_polygons(PolyHull& p, glm::vec4 plane) {
     const glm::vec3 n(plane);
-    std::array<float, PolyHull::kMaxVertices> dist{};
-    // Only the vertices faces still use: earlier cuts leave the ones they removed in the list.
-    std::array<bool, PolyHull::kMaxVertices> used{};
-    for (uint32_t f = 0; f < p.face_count; ++f)
-        for (uint32_t k = 0; k < p.faces[f].count; ++k)
-            used[p.faces[f].v[k]] = true;
+    std::array<float, PolyHull::kMaxVertices> dist;
     bool any_outside = false;
     for (uint32_t i = 0; i < p.vertex_count; ++i) {
-        if (!used[i]) continue;
+        if (!p.alive[i]) continue;
         const glm::vec4& v = p.vertices[i];
         dist[i] = glm::dot(n, glm::vec3(v)) + plane.w * v.w;
         if (!std::isfinite(dist[i])) return false;
@@ -134,9 +158,10 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
     }
     if (!any_outside) return false;
 
-    PolyHull out;
-    out.vertices = p.vertices; // indices stay valid; unused ones are dropped by to_triangles
-    out.vertex_count = p.vertex_count;
+    // New vertices go after p's (committed only on success); new faces into a local list.
+    uint32_t vertex_count = p.vertex_count;
+    std::array<PolyHull::Face, PolyHull::kMaxFaces> faces;
+    uint32_t face_count = 0;
     struct Cut {
         uint8_t inside, outside, vertex;
     };
@@ -146,7 +171,7 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
     auto cut_vertex = [&](uint8_t i, uint8_t o) -> uint8_t {
         for (uint32_t k = 0; k < cut_count; ++k)
             if (cuts[k].inside == i && cuts[k].outside == o) return cuts[k].vertex;
-        if (out.vertex_count == PolyHull::kMaxVertices || cut_count == cuts.size()) {
+        if (vertex_count == PolyHull::kMaxVertices || cut_count == cuts.size()) {
             overflow = true;
             return 0;
         }
@@ -155,8 +180,8 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
         const glm::vec4& b = p.vertices[o];
         const glm::vec3 x = b.w == 0.0f ? a + (-dist[i] / dist[o]) * glm::vec3(b)
                                         : a + (dist[i] / (dist[i] - dist[o])) * (glm::vec3(b) - a);
-        const uint8_t v = uint8_t(out.vertex_count);
-        out.vertices[out.vertex_count++] = glm::vec4(x, 1.0f);
+        const uint8_t v = uint8_t(vertex_count);
+        p.vertices[vertex_count++] = glm::vec4(x, 1.0f); // beyond p.vertex_count: p unchanged
         cuts[cut_count++] = {i, o, v};
         return v;
     };
@@ -167,11 +192,12 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
     uint32_t cap_edges = 0;
     for (uint32_t f = 0; f < p.face_count; ++f) {
         const PolyHull::Face& in = p.faces[f];
-        PolyHull::Face poly;
+        PolyHull::Face& poly = faces[face_count];
+        poly.count = 0;
         poly.face = in.face;
         uint8_t enter = 0xff, leave = 0xff;
         for (uint32_t k = 0; k < in.count; ++k) {
-            const uint8_t i = in.v[k], j = in.v[(k + 1) % in.count];
+            const uint8_t i = in.v[k], j = in.v[k + 1 == in.count ? 0 : k + 1];
             const bool in_i = dist[i] <= 0.0f, in_j = dist[j] <= 0.0f;
             if (poly.count + 2 > PolyHull::kMaxFaceVertices) return false;
             if (in_i) poly.v[poly.count++] = i;
@@ -180,8 +206,8 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
         }
         if (overflow) return false;
         if (poly.count >= 3) {
-            if (out.face_count == PolyHull::kMaxFaces) return false;
-            out.faces[out.face_count++] = poly;
+            if (face_count + 1 == PolyHull::kMaxFaces) return false; // room for the cap
+            ++face_count;
         }
         if (enter != 0xff && leave != 0xff) {
             if (cap_next[enter] != 0xff) return false; // not a simple loop: leave the hull
@@ -189,13 +215,13 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
             ++cap_edges;
         }
     }
-    if (cap_edges < 3 || out.face_count == PolyHull::kMaxFaces ||
-        cap_edges > PolyHull::kMaxFaceVertices)
-        return false;
+    if (cap_edges < 3 || cap_edges > PolyHull::kMaxFaceVertices) return false;
+    // The cap's vertices are all new ones.
     uint8_t start = 0xff;
-    for (uint32_t v = 0; v < out.vertex_count && start == 0xff; ++v)
+    for (uint32_t v = p.vertex_count; v < vertex_count && start == 0xff; ++v)
         if (cap_next[v] != 0xff) start = uint8_t(v);
-    PolyHull::Face cap;
+    PolyHull::Face& cap = faces[face_count];
+    cap.count = 0;
     cap.face = WedgeFace::Far;
     // Walk the loop; it must close after exactly cap_edges steps (<= kMaxFaceVertices, above).
     uint8_t v = start;
@@ -205,31 +231,54 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
         v = cap_next[v];
     } while (v != start);
     if (cap.count != cap_edges) return false;
-    out.faces[out.face_count++] = cap;
-    p = out;
+    ++face_count;
+    // Commit: the vertices outside die, the new ones live, the faces are replaced.
+    for (uint32_t i = 0; i < p.vertex_count; ++i)
+        p.alive[i] = p.alive[i] && dist[i] <= 0.0f;
+    for (uint32_t i = p.vertex_count; i < vertex_count; ++i)
+        p.alive[i] = true;
+    p.vertex_count = vertex_count;
+    std::copy_n(faces.begin(), face_count, p.faces.begin());
+    p.face_count = face_count;
     return true;
 }
 
 } // namespace
 
 bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi) {
+    const float m = box_margin(lo, hi);
     glm::vec4 cut;
-    if (!hull_clip_plane(hull, lo, hi, cut)) return false;
-    PolyHull p = to_polygons(hull);
+    if (!clip_plane(hull, lo, hi, m, cut)) return false;
+    PolyHull p;
+    to_polygons(hull, p);
     if (!clip_polygons(p, cut)) return false;
     // Now finite: the box's own faces cut what lies beyond it (under the ground, past its edges).
-    const float m = box_margin(lo, hi);
+    // Most of them cut nothing; the hull's bounds say so without a pass over its faces (a
+    // vertex is outside exactly when it is beyond the bound, the test clip_polygons makes).
+    auto bounds = [&p](glm::vec3& bmin, glm::vec3& bmax) {
+        bmin = glm::vec3(INFINITY), bmax = glm::vec3(-INFINITY);
+        for (uint32_t i = 0; i < p.vertex_count; ++i)
+            if (p.alive[i]) {
+                bmin = glm::min(bmin, glm::vec3(p.vertices[i]));
+                bmax = glm::max(bmax, glm::vec3(p.vertices[i]));
+            }
+    };
+    glm::vec3 bmin, bmax;
+    bounds(bmin, bmax);
     for (int axis = 0; axis < 3; ++axis) {
         glm::vec3 n(0.0f);
         n[axis] = 1.0f;
-        clip_polygons(p, glm::vec4(n, -(hi[axis] + m)));
-        clip_polygons(p, glm::vec4(-n, lo[axis] - m));
+        if (bmax[axis] > hi[axis] + m && clip_polygons(p, glm::vec4(n, -(hi[axis] + m))))
+            bounds(bmin, bmax);
+        if (bmin[axis] < lo[axis] - m && clip_polygons(p, glm::vec4(-n, lo[axis] - m)))
+            bounds(bmin, bmax);
     }
     return to_triangles(p, hull);
 }
 
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
-    PolyHull p = to_polygons(hull);
+    PolyHull p;
+    to_polygons(hull, p);
     return clip_polygons(p, plane) && to_triangles(p, hull);
 }
 
