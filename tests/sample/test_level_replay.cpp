@@ -99,7 +99,7 @@ TEST(GameReplay, RoundTripsExactly) {
     rec.step(0, a);
     rec.step(0, b);
     rec.step(2, a);
-    rec.config(2, {2, 1.5f, 1}); // after frame 2's steps: applies from frame 3
+    rec.config(2, {2, 1.5f, 1, false}); // after frame 2's steps: applies from frame 3
     rec.step(3, b);
     auto text = format_replay(rec.replay());
     auto r = parse_replay(text, "mem");
@@ -114,7 +114,17 @@ TEST(GameReplay, RoundTripsExactly) {
     EXPECT_EQ(r->frames[2].frame, 3u);
     EXPECT_EQ(r->frames[2].config->light_count, 2);
     EXPECT_FLOAT_EQ(r->frames[2].config->radius_scale, 1.5f);
+    EXPECT_TRUE(r->frames[0].config->falloff);
+    EXPECT_FALSE(r->frames[2].config->falloff);
     EXPECT_EQ(format_replay(*r), text);
+}
+
+TEST(GameReplay, AConfigLineWithoutFalloffIsFromBeforeItAndReadsOff) {
+    auto r = parse_replay("penumbra-game-replay 1\ndt 0.02\nc 0 2 1 0\nc 1 2 1 0 1\n", "old");
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_EQ(r->frames.size(), 2u);
+    EXPECT_FALSE(r->frames[0].config->falloff);
+    EXPECT_TRUE(r->frames[1].config->falloff);
 }
 
 TEST(GameReplay, MalformedLinesAreErrorsWithTheirLine) {
@@ -126,6 +136,7 @@ TEST(GameReplay, MalformedLinesAreErrorsWithTheirLine) {
         "x 0\n",                                      // unknown tag
         "s 5 0 0 0 0 0 0 0 0\ns 4 0 0 0 0 0 0 0 0\n", // frames go back
         "c 0 9 1 0\n",                                // too many lights
+        "c 0 2 1 0 2\n",                              // falloff is 0 or 1
     };
     for (const auto& b : bad) {
         auto r = parse_replay(head + b, "bad.replay");

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
 
@@ -99,6 +100,28 @@ TEST(Handedness, ANodeTurningMirroredRewindsItsGeometryAndBumpsTheTopology) {
     update_world_transforms(reg);
     EXPECT_FALSE(reg.get<WorldGeometry>(geo).mirrored);
     EXPECT_NEAR(signed_volume(reg.get<WorldGeometry>(geo)), 2.0, 1e-4);
+}
+
+TEST(Handedness, AFlatMatrixKeepsTheWindingItHad) {
+    // Scaled to zero on one axis (hidden) and rotating: the determinant is rounding noise of
+    // either sign, and must not flip the winding (and rebuild the shadow adjacency) frame by frame.
+    ecs::Registry reg;
+    ecs::Entity root = instantiate(reg, model_with_scales({{1, 1, 1}}));
+    ecs::Entity node = reg.get<SceneInstance>(root).nodes[0];
+    ecs::Entity geo = reg.get<SceneInstance>(root).geometry[0];
+    for (bool mirrored : {false, true}) {
+        reg.get<LocalTransform>(node).value.scale = {mirrored ? -1.0f : 1.0f, 1, 1};
+        update_world_transforms(reg);
+        const uint64_t version = reg.get<WorldGeometry>(geo).topology_version;
+        for (int frame = 0; frame < 50; ++frame) {
+            auto& t = reg.get<LocalTransform>(node).value;
+            t.scale = {0.0f, 1.0f + 0.01f * float(frame), 1.0f};
+            t.rotation = glm::angleAxis(0.37f * float(frame), glm::normalize(glm::vec3(1, 2, 3)));
+            update_world_transforms(reg);
+            EXPECT_EQ(reg.get<WorldGeometry>(geo).mirrored, mirrored) << frame;
+        }
+        EXPECT_EQ(reg.get<WorldGeometry>(geo).topology_version, version);
+    }
 }
 
 } // namespace

@@ -211,7 +211,8 @@ int Game::setup() {
 }
 
 ReplayConfig Game::current_config() const {
-    return {controls_.light_count, controls_.radius_scale, int(controls_.method)};
+    return {controls_.light_count, controls_.radius_scale, int(controls_.method),
+            controls_.falloff};
 }
 
 void Game::apply_controls() {
@@ -256,6 +257,7 @@ void Game::steps_system(double dt) {
                 controls_.light_count = f.config->light_count;
                 controls_.radius_scale = f.config->radius_scale;
                 controls_.method = debug_ui::ShadowMethod(f.config->method);
+                controls_.falloff = f.config->falloff;
                 apply_controls();
             }
             for (const GameInput& in : f.steps) {
@@ -369,7 +371,7 @@ int Game::loop() {
                 ReplayConfig c = current_config();
                 if (c.light_count != last_config_.light_count ||
                     c.radius_scale != last_config_.radius_scale ||
-                    c.method != last_config_.method) {
+                    c.method != last_config_.method || c.falloff != last_config_.falloff) {
                     last_config_ = c;
                     if (recorder_) recorder_->config(app_->last_frame().index, c);
                 }

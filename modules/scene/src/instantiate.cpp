@@ -4,7 +4,10 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/scene/node_extras.hpp"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
+#include <cmath>
 
 namespace penumbra::scene {
 namespace {
@@ -13,11 +16,10 @@ namespace {
 // matrix's handedness unless `skinned` (the node's matrix does not place a skinned mesh).
 void bake(WorldGeometry& g, const assets::Primitive& prim, const glm::mat4& world,
           bool skinned = false) {
-    if (skinned) {
-        if (g.indices.empty()) g.indices = prim.indices;
-    } else {
+    if (skinned)
+        g.indices = prim.indices; // a fresh WorldGeometry: instantiate bakes a skinned mesh once
+    else
         follow_handedness(g, prim.indices, world);
-    }
     glm::mat3 normal_m = glm::transpose(glm::inverse(glm::mat3(world)));
     g.positions.resize(prim.positions.size());
     g.normals.resize(prim.normals.size());
@@ -147,7 +149,14 @@ void update_world_transforms(ecs::Registry& reg) {
 
 void follow_handedness(WorldGeometry& g, std::span<const uint32_t> indices,
                        const glm::mat4& world) {
-    const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+    const glm::mat3 m(world);
+    const float det = glm::determinant(m);
+    // A (nearly) flat matrix has no handedness, only rounding noise in its determinant's sign
+    // (a parent scaled to zero to hide a rotating child): keep the winding there, or the
+    // topology would flip, and the shadow adjacency be rebuilt, on random frames.
+    const float scale = glm::length(m[0]) * glm::length(m[1]) * glm::length(m[2]);
+    const bool flat = !(std::abs(det) > 1e-6f * scale);
+    const bool mirrored = flat ? g.mirrored : det < 0.0f;
     if (g.indices.size() == indices.size() && mirrored == g.mirrored) return;
     g.indices.assign(indices.begin(), indices.end());
     if (mirrored)

@@ -25,10 +25,6 @@ float box_margin(glm::vec3 lo, glm::vec3 hi) {
            1e-5f * glm::length(glm::max(glm::abs(lo), glm::abs(hi))) + 1e-5f;
 }
 
-} // namespace
-
-namespace {
-
 // hull_clip_plane with the box's margin given (clip_hull_to_box computes it once for all cuts).
 bool clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, float box_m, glm::vec4& plane) {
     if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return false;
@@ -81,32 +77,36 @@ struct PolyHull {
     uint32_t face_count = 0;
 };
 
-void to_polygons(const WedgeHull& h, PolyHull& p) {
+// False when the hull has more faces than PolyHull holds.
+bool to_polygons(const WedgeHull& h, PolyHull& p) {
     p.vertex_count = 0;
     for (uint32_t i = 0; i < h.vertex_count; ++i) {
         p.vertices[p.vertex_count] = h.vertices[i];
         p.alive[p.vertex_count++] = false;
     }
-    // build_wedge_hull writes each convex face as a fan of consecutive triangles: rejoin them,
-    // so a quad is clipped once (and comes out as one polygon, not two).
+    // build_wedge_hull and to_triangles write each convex face as a fan of consecutive triangles:
+    // rejoin them, so a quad is clipped once (and comes out as one polygon, not two). Not the Far
+    // faces: those of a hull cut twice are two caps, not one plane (and build_wedge_hull's lie at
+    // infinity, where the first cut removes them).
     p.face_count = 0;
     for (uint32_t t = 0; t < h.triangle_count; ++t) {
         const uint8_t* tri = h.triangles[t];
         if (p.face_count > 0) {
             PolyHull::Face& last = p.faces[p.face_count - 1];
-            if (last.face == h.faces[t] && last.v[0] == tri[0] &&
+            if (last.face == h.faces[t] && last.face != WedgeFace::Far && last.v[0] == tri[0] &&
                 last.v[last.count - 1] == tri[1] && last.count < PolyHull::kMaxFaceVertices) {
                 p.alive[last.v[last.count++] = tri[2]] = true;
                 continue;
             }
         }
-        if (p.face_count == PolyHull::kMaxFaces) break;
+        if (p.face_count == PolyHull::kMaxFaces) return false;
         PolyHull::Face& f = p.faces[p.face_count++];
         for (int k = 0; k < 3; ++k)
             p.alive[f.v[k] = tri[k]] = true;
         f.count = 3;
         f.face = h.faces[t];
     }
+    return true;
 }
 
 bool to_triangles(const PolyHull& p, WedgeHull& h) {
@@ -250,8 +250,7 @@ bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi) {
     glm::vec4 cut;
     if (!clip_plane(hull, lo, hi, m, cut)) return false;
     PolyHull p;
-    to_polygons(hull, p);
-    if (!clip_polygons(p, cut)) return false;
+    if (!to_polygons(hull, p) || !clip_polygons(p, cut)) return false;
     // Now finite: the box's own faces cut what lies beyond it (under the ground, past its edges).
     // Most of them cut nothing; the hull's bounds say so without a pass over its faces (a
     // vertex is outside exactly when it is beyond the bound, the test clip_polygons makes).
@@ -278,8 +277,7 @@ bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi) {
 
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
     PolyHull p;
-    to_polygons(hull, p);
-    return clip_polygons(p, plane) && to_triangles(p, hull);
+    return to_polygons(hull, p) && clip_polygons(p, plane) && to_triangles(p, hull);
 }
 
 } // namespace penumbra::shadow

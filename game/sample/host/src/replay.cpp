@@ -20,8 +20,8 @@ std::string format_replay(const Replay& r) {
     std::string out = fmt::format("penumbra-game-replay 1\ndt {:.17g}\n", r.dt);
     for (const auto& f : r.frames) {
         if (f.config)
-            out += fmt::format("c {} {} {:.9g} {}\n", f.frame, f.config->light_count,
-                               f.config->radius_scale, f.config->method);
+            out += fmt::format("c {} {} {:.9g} {} {}\n", f.frame, f.config->light_count,
+                               f.config->radius_scale, f.config->method, int(f.config->falloff));
         for (const auto& s : f.steps)
             out += fmt::format("s {} {:.9g} {:.9g} {:.9g} {:.9g} {} {} {} {}\n", f.frame, s.move_x,
                                s.move_y, s.look_x, s.look_y, int(s.run), int(s.jump), int(s.pause),
@@ -62,7 +62,13 @@ Result<Replay> parse_replay(std::string_view text, const std::string& name) {
             if (!(ls >> c.light_count >> c.radius_scale >> c.method) || c.light_count < 0 ||
                 c.light_count > int(kGameMaxLights) || !std::isfinite(c.radius_scale) ||
                 c.radius_scale < 0.0f || c.method < 0 || c.method > 2)
-                return fail("bad 'c' line: c <frame> <lights 0-4> <radius_scale> <method 0-2>");
+                return fail("bad 'c' line: c <frame> <lights 0-4> <radius_scale> <method 0-2> "
+                            "[<falloff 0|1>]");
+            std::string falloff;
+            ls >> falloff;
+            if (falloff != "" && falloff != "0" && falloff != "1")
+                return fail("bad 'c' line: the falloff field is 0 or 1");
+            c.falloff = falloff == "1"; // absent: recorded before the field, when it was off
             if (!f.steps.empty()) return fail("'c' must come before the frame's steps");
             f.config = c;
             continue;

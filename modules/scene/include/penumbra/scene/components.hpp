@@ -76,8 +76,8 @@ struct WorldGeometry {
     // The world matrix mirrors (negative determinant), so `indices` are the primitive's with
     // every triangle's winding reversed: world-space triangles stay counter-clockwise seen from
     // outside, as glTF defines winding by that determinant (the shadow module's facing,
-    // silhouettes and caps rely on it). Rigid meshes only: a skinned mesh's node transform is
-    // ignored and its winding kept.
+    // silhouettes and caps rely on it). Rigid and morph-only meshes, which their node's matrix
+    // places; a skinned mesh's node transform is ignored and its winding kept.
     bool mirrored = false;
     bool casts_shadows = true;
     bool dynamic = false; // rewritten every frame (skinned)

@@ -20,8 +20,8 @@ inline constexpr uint32_t kMaxCornerWedgesPerVertex = 16;
 // Vertices of one wedge's bounding polyhedron and triangles of its hull: 6 vertices (two edge
 // endpoints, four far points or crossing points) and 8 triangles in every case of Fig. 6. Cut to
 // the receivers' box (clip_hull_to_box: up to 7 planes, each adding a face) a hull has up to 12
-// faces; room is left for the triangulation's extra vertices on cut diagonals, and a cut that
-// would overflow is skipped.
+// convex faces, fan-triangulated; a hull whose cut form would not fit is left uncut (and
+// infinite), a valid, larger bound.
 inline constexpr uint32_t kMaxHullVertices = 24;
 inline constexpr uint32_t kMaxHullTriangles = 48;
 

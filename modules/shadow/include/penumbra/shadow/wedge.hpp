@@ -145,7 +145,9 @@ struct WedgeHull {
 bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
 
 // Keeps the part of a convex hull on the negative side of `plane` (n, d) and closes it with a cap
-// face (WedgeFace::Far), counter-clockwise seen from outside like the rest. Applies only when
+// face (WedgeFace::Far), counter-clockwise seen from outside like the rest. Consecutive triangles
+// of one fan with the same face tag other than Far are taken as one planar face (how
+// build_wedge_hull and this function write them). Applies only when
 // every vertex at infinity lies strictly outside (each ray leaves through the plane, so the cut
 // hull is finite); otherwise, or when nothing is outside, or the result would not fit, the hull
 // is left as it was and the function returns false.
@@ -158,8 +160,8 @@ bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec
 
 // Cuts a hull down to (about) the box [lo, hi]: first at hull_clip_plane (which makes it finite),
 // then at each face of the box, expanded by a small margin, that it crosses. A cut that would
-// not fit the hull's limits is skipped (the hull stays a valid, larger bound). False when the
-// hull could not be made finite (it is then unchanged).
+// not fit the polygon form's limits is skipped (a valid, larger bound). False, and the hull
+// unchanged, when it could not be made finite or its cut form would not fit WedgeHull.
 bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi);
 
 GpuWedge pack_gpu_wedge(const Wedge& wedge);

@@ -1,13 +1,16 @@
 // Input recording and replay. A recording is the exact GameInput of every fixed step, grouped by
 // the rendered frame it ran in (the shadow query reads the wedges of the last rendered frame, so
 // a replay must run the same steps between the same renders to reproduce a run bit for bit),
-// plus the switches that change gameplay (light count, radius scale, shadow method) when they
-// change. Text, one line per step, floats printed so they read back exactly:
+// plus the switches that change gameplay (light count, radius scale, shadow method, falloff) when
+// they change. Text, one line per step, floats printed so they read back exactly:
 //
 //   penumbra-game-replay 1
 //   dt 0.016666666666666666
 //   s <frame> <move_x> <move_y> <look_x> <look_y> <run> <jump> <pause> <restart>
-//   c <frame> <light_count> <radius_scale> <method: 0 wedges, 1 hard, 2 none>
+//   c <frame> <light_count> <radius_scale> <method: 0 wedges, 1 hard, 2 none> [<falloff 0|1>]
+//
+// A 'c' line without the falloff field comes from before the field existed, when the falloff was
+// off: it reads as off, so those recordings replay as they ran.
 #pragma once
 
 #include "penumbra/core/error.hpp"
@@ -25,6 +28,7 @@ struct ReplayConfig {
     int light_count = 3;
     float radius_scale = 1.0f;
     int method = 0;
+    bool falloff = true; // s' = 3s^2 - 2s^3 (the gameplay's visibility query uses it)
 };
 
 struct ReplayFrame {
