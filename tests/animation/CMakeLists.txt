@@ -17,7 +17,7 @@ penumbra_test(animation
 penumbra_benchmark(animation SOURCES bench_animation.cpp DEPS penumbra::animation)
 
 # Per-character clips through the ECS: node extras read by the scene loader, one Animator per
-# character (modules/animation/system).
+# character (modules/animation/system); morph-only meshes under a mirroring node stay outward.
 penumbra_test(animation_system
-  SOURCES test_crowd_clips.cpp
+  SOURCES test_crowd_clips.cpp test_mirrored_morph.cpp
   DEPS penumbra::animation_system penumbra::scene penumbra::assets nlohmann_json::nlohmann_json)
