@@ -6,6 +6,8 @@
 #include <penumbra/scene/components.hpp>
 #include <penumbra/scene/instantiate.hpp>
 
+#include "testing/closed_cube.hpp"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -14,15 +16,9 @@ namespace {
 
 using namespace penumbra;
 
-// A closed unit cube with outward, counter-clockwise faces and one morph target (a stretch).
+// The closed test cube with one morph target (a stretch), under a node of scale `node_scale`.
 std::shared_ptr<assets::Model> morphing_cube_model(glm::vec3 node_scale) {
-    assets::Primitive p;
-    for (int i = 0; i < 8; ++i)
-        p.positions.push_back(glm::vec3(float(i & 1), float((i >> 1) & 1), float(i >> 2)));
-    p.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-    for (const glm::vec3& v : p.positions)
-        p.normals.push_back(glm::normalize(v - glm::vec3(0.5f)));
+    assets::Primitive p = test::closed_cube();
     assets::MorphTarget stretch;
     for (const glm::vec3& v : p.positions)
         stretch.position_deltas.push_back({0.0f, v.y, 0.0f}); // doubles the height at weight 1
@@ -40,13 +36,7 @@ std::shared_ptr<assets::Model> morphing_cube_model(glm::vec3 node_scale) {
 }
 
 double signed_volume(const scene::WorldGeometry& g) {
-    double v = 0.0;
-    for (size_t t = 0; t + 2 < g.indices.size(); t += 3) {
-        const glm::dvec3 a(g.positions[g.indices[t]]), b(g.positions[g.indices[t + 1]]),
-            c(g.positions[g.indices[t + 2]]);
-        v += glm::dot(a, glm::cross(b, c)) / 6.0;
-    }
-    return v;
+    return test::signed_volume(g.positions, g.indices);
 }
 
 TEST(MirroredMorph, FollowsItsNodeTurningMirroredAndStaysOutward) {

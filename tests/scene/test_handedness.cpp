@@ -8,6 +8,8 @@
 #include <penumbra/scene/components.hpp>
 #include <penumbra/scene/instantiate.hpp>
 
+#include "testing/closed_cube.hpp"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -20,26 +22,13 @@ namespace {
 using namespace penumbra;
 using namespace penumbra::scene;
 
-// A unit cube with outward, counter-clockwise faces, off the origin so a mirror moves it.
+// The test cube, off the origin so a mirror moves it.
 assets::Primitive cube() {
-    assets::Primitive p;
-    for (int i = 0; i < 8; ++i)
-        p.positions.push_back(glm::vec3(2.0f + float(i & 1), float((i >> 1) & 1), float(i >> 2)));
-    p.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-    for (const glm::vec3& v : p.positions)
-        p.normals.push_back(glm::normalize(v - glm::vec3(2.5f)));
-    return p;
+    return test::closed_cube({2.0f, 0.0f, 0.0f});
 }
 
 double signed_volume(const WorldGeometry& g) {
-    double v = 0.0;
-    for (size_t t = 0; t + 2 < g.indices.size(); t += 3) {
-        const glm::dvec3 a(g.positions[g.indices[t]]), b(g.positions[g.indices[t + 1]]),
-            c(g.positions[g.indices[t + 2]]);
-        v += glm::dot(a, glm::cross(b, c)) / 6.0;
-    }
-    return v;
+    return test::signed_volume(g.positions, g.indices);
 }
 
 std::shared_ptr<assets::Model> model_with_scales(std::initializer_list<glm::vec3> scales) {
