@@ -369,9 +369,7 @@ int Game::loop() {
             handle_keys();
             if (!replay_) {
                 ReplayConfig c = current_config();
-                if (c.light_count != last_config_.light_count ||
-                    c.radius_scale != last_config_.radius_scale ||
-                    c.method != last_config_.method || c.falloff != last_config_.falloff) {
+                if (c != last_config_) {
                     last_config_ = c;
                     if (recorder_) recorder_->config(app_->last_frame().index, c);
                 }

@@ -65,7 +65,7 @@ bool finite(const glm::vec4& v) {
     return finite(glm::vec3(v)) && std::isfinite(v.w);
 }
 // Non-zero when a component is infinite or NaN (all exponent bits set). Integer ORs, unlike a
-// chain of float tests, can be reordered and vectorised: one branch for the dozen vectors a
+// chain of float tests, can be reordered and vectorised: one branch for the eleven vectors a
 // wedge stores instead of one per component.
 template <int N>
 uint32_t non_finite_bits(const glm::vec<N, float>& v) {
@@ -455,6 +455,32 @@ bool build_wedge_hull(const Wedge& w, WedgeHull& hull) {
     return hull.triangle_count > 0;
 }
 
+namespace {
+
+// Appends a wedge's hull to the light's buffers. Sized once and written field by field: a
+// GpuWedgeVertex built whole on the stack and copied costs a store-forwarding stall per vertex
+// (18 % of build_loop_wedges in perf).
+void append_hull(const WedgeHull& hull, uint32_t wedge, WedgeOutput& out) {
+    const uint32_t base = uint32_t(out.hull_vertices.size());
+    out.hull_vertices.resize(base + hull.vertex_count);
+    for (uint32_t v = 0; v < hull.vertex_count; ++v) {
+        out.hull_vertices[base + v].position = hull.vertices[v];
+        out.hull_vertices[base + v].wedge = wedge;
+    }
+    const size_t first = out.hull_indices.size();
+    out.hull_indices.resize(first + 3 * size_t(hull.triangle_count));
+    uint32_t* idx = out.hull_indices.data() + first;
+    for (uint32_t t = 0; t < hull.triangle_count; ++t)
+        for (int k = 0; k < 3; ++k)
+            *idx++ = base + hull.triangles[t][k];
+    const size_t face0 = out.hull_faces.size();
+    out.hull_faces.resize(face0 + hull.triangle_count);
+    for (uint32_t t = 0; t < hull.triangle_count; ++t)
+        out.hull_faces[face0 + t] = uint8_t(hull.faces[t]);
+}
+
+} // namespace
+
 GpuWedge pack_gpu_wedge(const Wedge& w) {
     GpuWedge g;
     g.front = w.front;
@@ -660,9 +686,9 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
                              non_finite_bits(w.cut_left) | non_finite_bits(w.cut_right) |
                              non_finite_bits(w.left_dir) | non_finite_bits(w.right_dir) |
                              non_finite_bits(w.edge_dir);
-        if (!(bad == 0 &&
-              glm::vec3(w.front) != glm::vec3(0.0f) && glm::vec3(w.back) != glm::vec3(0.0f) &&
-              glm::vec3(w.left) != glm::vec3(0.0f) && glm::vec3(w.right) != glm::vec3(0.0f))) {
+        if (!(bad == 0 && glm::vec3(w.front) != glm::vec3(0.0f) &&
+              glm::vec3(w.back) != glm::vec3(0.0f) && glm::vec3(w.left) != glm::vec3(0.0f) &&
+              glm::vec3(w.right) != glm::vec3(0.0f))) {
             ++st.dropped_non_finite;
             continue;
         }
@@ -679,25 +705,7 @@ void build_loop_wedges(std::span<const glm::vec3> input, const ShadowLight& ligh
                         uint32_t(clip_hull_to_box(hull, opt.receivers_min, opt.receivers_max));
                 w.crossed_front = hull.crossed_front;
                 w.crossed_back = hull.crossed_back;
-                // Sized once and written field by field: a GpuWedgeVertex built whole on the
-                // stack and copied costs a store-forwarding stall per vertex (18 % of this
-                // function in perf).
-                const uint32_t base = uint32_t(out.hull_vertices.size());
-                out.hull_vertices.resize(base + hull.vertex_count);
-                for (uint32_t v = 0; v < hull.vertex_count; ++v) {
-                    out.hull_vertices[base + v].position = hull.vertices[v];
-                    out.hull_vertices[base + v].wedge = index;
-                }
-                const size_t first = out.hull_indices.size();
-                out.hull_indices.resize(first + 3 * size_t(hull.triangle_count));
-                uint32_t* idx = out.hull_indices.data() + first;
-                for (uint32_t t = 0; t < hull.triangle_count; ++t)
-                    for (int k = 0; k < 3; ++k)
-                        *idx++ = base + hull.triangles[t][k];
-                const size_t face0 = out.hull_faces.size();
-                out.hull_faces.resize(face0 + hull.triangle_count);
-                for (uint32_t t = 0; t < hull.triangle_count; ++t)
-                    out.hull_faces[face0 + t] = uint8_t(hull.faces[t]);
+                append_hull(hull, index, out);
                 st.hull_triangles += hull.triangle_count;
             } else {
                 ++st.hull_failures;

@@ -29,6 +29,7 @@ struct ReplayConfig {
     float radius_scale = 1.0f;
     int method = 0;
     bool falloff = true; // s' = 3s^2 - 2s^3 (the gameplay's visibility query uses it)
+    bool operator==(const ReplayConfig&) const = default;
 };
 
 struct ReplayFrame {
