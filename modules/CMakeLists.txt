@@ -8,6 +8,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/animation/system/CMakeLists.txt")
   add_subdirectory(animation/system)
 endif()
 # The shadow module's GL half builds on render; its CPU half (modules/shadow) has no GL.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/shadow/gpu/CMakeLists.txt")
-  add_subdirectory(shadow/gpu)
-endif()
+add_subdirectory(shadow/system) # the ECS adapter: GL-free, like the module
+add_subdirectory(shadow/gpu)
+# The one frame sequence, over all of the above.
+add_subdirectory(pipeline)

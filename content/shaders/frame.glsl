@@ -13,7 +13,7 @@ layout(std140, binding = 0) uniform Frame {
     vec4 u_camera_pos;  // xyz eye, w = near plane distance
     vec4 u_viewport;    // width, height, 1/width, 1/height
     vec4 u_ambient;     // rgb ambient radiance
-    ivec4 u_counts;     // x = lights, y = visibility mode, z = debug view, w = falloff flag
+    ivec4 u_counts;     // x = lights, y = visibility mode, z = debug view, w unused
     vec4 u_light_pos_radius[PENUMBRA_MAX_LIGHTS]; // xyz centre, w = sphere radius
     vec4 u_light_color[PENUMBRA_MAX_LIGHTS];      // rgb = colour * intensity, w = range (0 = inf)
 };

@@ -1,4 +1,4 @@
-# penumbra-flythrough: the benchmark runner and report writer (issue 6). The sources other than
+# penumbra-flythrough: the benchmark runner and report writer. The sources other than
 # main.cpp form a small library so tests/flythrough can test the pure parts (stats, methods'
 # parser, outputs) and run short sessions.
 add_library(penumbra_flythrough_lib STATIC
@@ -6,8 +6,7 @@ add_library(penumbra_flythrough_lib STATIC
   src/stats.cpp src/system_info.cpp src/outputs.cpp src/report.cpp src/runner.cpp)
 target_include_directories(penumbra_flythrough_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(penumbra_flythrough_lib PUBLIC penumbra_options penumbra::app
-  penumbra::render penumbra::scene penumbra::assets penumbra::shadow_gpu
-  penumbra::animation_system penumbra::meshgen nlohmann_json::nlohmann_json PkgConfig::STB)
+  penumbra::pipeline penumbra::assets penumbra::meshgen nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # Build type and revision at configure time (the revision is re-read from git at run time when
 # the checkout is there). Only system_info.cpp sees them, so a new commit recompiles one file.
@@ -22,7 +21,7 @@ target_compile_definitions(penumbra-flythrough PRIVATE
   PENUMBRA_CONTENT_DIR="${PENUMBRA_CONTENT_DIR}"
   PENUMBRA_GENERATED_CONTENT_DIR="${PENUMBRA_GENERATED_CONTENT_DIR}")
 
-# penumbra-soak: long headless runs with shader reloads (issue 9); ctest runs a short one.
+# penumbra-soak: long headless runs with shader reloads; ctest runs a short one.
 add_executable(penumbra-soak src/soak_main.cpp)
 target_link_libraries(penumbra-soak PRIVATE penumbra_flythrough_lib CLI11::CLI11)
 target_compile_definitions(penumbra-soak PRIVATE

@@ -8,8 +8,8 @@ add_subdirectory(host)
 get_property(_content_dir GLOBAL PROPERTY PENUMBRA_GENERATED_CONTENT_DIR)
 add_executable(penumbra-game src/main.cpp src/game.cpp src/hud.cpp src/logic_loader.cpp)
 target_link_libraries(penumbra-game PRIVATE penumbra_options penumbra::game_host
-  penumbra::game_logic penumbra::app penumbra::render penumbra::scene penumbra::assets
-  penumbra::shadow_gpu penumbra::animation_system penumbra::debug_ui CLI11::CLI11
+  penumbra::game_logic penumbra::app penumbra::pipeline penumbra::assets penumbra::debug_ui
+  CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-game PRIVATE
   PENUMBRA_GENERATED_CONTENT_DIR="${_content_dir}"

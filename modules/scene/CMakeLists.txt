@@ -5,5 +5,6 @@ penumbra_library(scene
     src/camera_path.cpp
     src/scene_file.cpp
     src/node_extras.cpp
+    src/lights.cpp
   DEPS penumbra::core penumbra::ecs penumbra::assets glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -95,7 +95,7 @@ struct Case {
     std::vector<uint32_t> indices;
     std::vector<ShadowLight> lights;
     std::vector<glm::vec3> probes;
-    ShadowOptions options;
+    BuildSettings options;
     bool falloff = false;
 };
 
@@ -153,24 +153,25 @@ Case decode(const uint8_t* data, size_t size) {
 
 void check_light(const LightShadow& out, std::span<const ShadowCaster> casters,
                  const MeshAdjacency& adj, std::span<const glm::vec3> positions, const Case& c) {
+    const WedgeOutput& w = out.casters[0].wedges; // one caster: the light's whole output
     std::vector<SilhouetteEdge> fast = out.casters[0].silhouette;
     std::sort(fast.begin(), fast.end());
     require(fast == find_silhouette_edges_reference(adj, positions, out.light.centre));
 
-    for (const Wedge& w : out.wedges.wedges)
-        for (glm::vec4 v : {w.front, w.back, w.left, w.right, w.quad, w.edge})
+    for (const Wedge& x : w.wedges)
+        for (glm::vec4 v : {x.front, x.back, x.left, x.right, x.quad, x.edge})
             require(finite4(v));
-    for (const GpuWedge& w : out.wedges.gpu_wedges)
-        for (glm::vec4 v : {w.front, w.back, w.left, w.right, w.quad, w.edge, w.cut_left,
-                            w.cut_right, w.left_dir, w.right_dir, w.edge_dir, w.recip})
+    for (const GpuWedge& x : w.gpu_wedges)
+        for (glm::vec4 v : {x.front, x.back, x.left, x.right, x.quad, x.edge, x.cut_left,
+                            x.cut_right, x.left_dir, x.right_dir, x.edge_dir, x.recip})
             require(finite4(v));
-    for (const GpuWedgeVertex& v : out.wedges.hull_vertices)
+    for (const GpuWedgeVertex& v : w.hull_vertices)
         require(finite4(v.position));
-    require(out.wedges.hull_indices.size() % 3 == 0);
-    for (uint32_t i : out.wedges.hull_indices)
-        require(i < out.wedges.hull_vertices.size());
+    require(w.hull_indices.size() % 3 == 0);
+    for (uint32_t i : w.hull_indices)
+        require(i < w.hull_vertices.size());
 
-    const std::vector<GpuWedge>& g = out.wedges.gpu_wedges;
+    const std::vector<GpuWedge>& g = w.gpu_wedges;
     glm::vec3 eye = out.light.centre + glm::vec3(0.0f, 0.0f, 0.01f);
     for (glm::vec3 p : c.probes) {
         if (!finite3(p)) continue;
@@ -210,7 +211,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static JobSystem inline_jobs(0);
     ShadowFrame frame;
     std::span<const ShadowCaster> casters(&caster, 1);
-    build_shadow_frame(inline_jobs, casters, c.lights, c.options, frame);
+    build_shadow_frame(inline_jobs, casters, c.lights, {glm::vec3(0.0f), 0.0f}, c.options, frame);
     require(frame.lights.size() == c.lights.size());
     for (const LightShadow& out : frame.lights)
         check_light(out, casters, *adj, c.positions, c);

@@ -91,7 +91,7 @@ TEST(GameLevel, BrokenFilesNameTheFieldNeverCrash) {
 
 TEST(GameReplay, RoundTripsExactly) {
     ReplayRecorder rec(1.0 / 60.0);
-    rec.config(0, {3, 1.0f, 0});
+    rec.config(0, {3, 1.0f, "wedges"});
     GameInput a{};
     a.move_x = 0.1f, a.move_y = -1.0f, a.look_x = 1.0f / 3.0f, a.look_y = -1e-7f, a.run = 1;
     GameInput b{};
@@ -99,7 +99,7 @@ TEST(GameReplay, RoundTripsExactly) {
     rec.step(0, a);
     rec.step(0, b);
     rec.step(2, a);
-    rec.config(2, {2, 1.5f, 1, false}); // after frame 2's steps: applies from frame 3
+    rec.config(2, {2, 1.5f, "hard", false}); // after frame 2's steps: applies from frame 3
     rec.step(3, b);
     auto text = format_replay(rec.replay());
     auto r = parse_replay(text, "mem");
@@ -127,6 +127,19 @@ TEST(GameReplay, AConfigLineWithoutFalloffIsFromBeforeItAndReadsOff) {
     EXPECT_TRUE(r->frames[1].config->falloff);
 }
 
+TEST(GameReplay, MethodsAreNamesAndOldNumbersReadAsTheirNames) {
+    auto r = parse_replay("penumbra-game-replay 1\ndt 0.02\nc 0 2 1 0\nc 1 2 1 1\nc 2 2 1 2\n"
+                          "c 3 2 1 wedges:falloff 1\n",
+                          "old");
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_EQ(r->frames.size(), 4u);
+    EXPECT_EQ(r->frames[0].config->method, "wedges");
+    EXPECT_EQ(r->frames[1].config->method, "hard");
+    EXPECT_EQ(r->frames[2].config->method, "none");
+    EXPECT_EQ(r->frames[3].config->method, "wedges:falloff");
+    EXPECT_NE(format_replay(*r).find("c 1 2 1 hard 0"), std::string::npos) << format_replay(*r);
+}
+
 TEST(GameReplay, MalformedLinesAreErrorsWithTheirLine) {
     const std::string head = "penumbra-game-replay 1\ndt 0.02\n";
     const std::string bad[] = {
@@ -137,6 +150,8 @@ TEST(GameReplay, MalformedLinesAreErrorsWithTheirLine) {
         "s 5 0 0 0 0 0 0 0 0\ns 4 0 0 0 0 0 0 0 0\n", // frames go back
         "c 0 9 1 0\n",                                // too many lights
         "c 0 2 1 0 2\n",                              // falloff is 0 or 1
+        "c 0 2 1 3\n",                                // no such numbered method
+        "c 0 2 1 shadows\n",                          // no such method name
     };
     for (const auto& b : bad) {
         auto r = parse_replay(head + b, "bad.replay");

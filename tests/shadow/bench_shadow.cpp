@@ -1,6 +1,7 @@
 // Shadow CPU pipeline benchmark: a 100k-triangle closed caster, deformed every frame as skinning
-// would, one light on one thread, stage by stage, fast vs reference; then the multi-light frame
-// on the job system. Two casters (benchmark argument): 0 = a torus knot (long, thin, twisted:
+// would, one light on one thread, stage by stage, fast vs reference; then build_shadow_frame
+// (what ShadowSystem::update runs every frame in the game and the tools) for one light and for
+// several lights and casters on the job system, split by pairs or by lights. Two casters (benchmark argument): 0 = a torus knot (long, thin, twisted:
 // ~2.5k silhouette edges), 1 = a noisy sphere (~350). Target: silhouettes + wedges <= 1 ms per
 // light here.
 #include "meshes.hpp"
@@ -47,13 +48,19 @@ const Fixture& fixture(int kind) {
     return kind == 0 ? knot : sphere;
 }
 
-void counters(benchmark::State& state, const LightShadow& out, const Fixture& f) {
+void counters(benchmark::State& state, const LightShadowRange& out, const Fixture& f) {
     state.counters["sil_edges"] = double(out.silhouette_edges);
-    state.counters["loops"] = double(out.wedges.loop_count);
-    state.counters["wedges"] = double(out.wedges.wedges.size());
-    state.counters["corner_wedges"] = double(out.wedges.stats.corner_wedges);
-    state.counters["hull_tris"] = double(out.wedges.stats.hull_triangles);
+    state.counters["loops"] = double(out.stats.loops);
+    state.counters["wedges"] = double(out.wedge_count);
+    state.counters["corner_wedges"] = double(out.stats.corner_wedges);
+    state.counters["hull_tris"] = double(out.stats.hull_triangles);
     state.counters["triangles"] = double(f.adjacency.triangle_count);
+}
+
+// The receivers' box the frame cuts hulls to (ShadowSystem: every receiver and the eye).
+void receivers_box(BuildSettings& s) {
+    s.wedges.receivers_min = glm::vec3(-6.0f);
+    s.wedges.receivers_max = glm::vec3(6.0f);
 }
 
 void BM_TrianglePlanes(benchmark::State& state) {
@@ -153,62 +160,79 @@ BENCHMARK(BM_Wedges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Wedges_NoHulls)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Wedges_Clipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Everything one light costs on one thread: planes + facing + silhouette + loops + wedges.
-void light_total(benchmark::State& state, bool reference) {
+// Everything one light costs on one thread, through build_shadow_frame: planes + facing +
+// silhouette + loops + wedges + hulls + the merge into the GPU arrays. Clipped: the hulls cut to
+// the receivers' box, as every frame of the game and the tools does.
+enum class Silhouettes { Fast, Reference };
+void light_total(benchmark::State& state, Silhouettes sil, Hulls hulls) {
     const Fixture& f = fixture(int(state.range(0)));
-    ShadowOptions opt;
-    opt.reference_silhouettes = reference;
+    BuildSettings opt;
+    opt.reference_silhouettes = sil == Silhouettes::Reference;
+    if (hulls == Hulls::Clipped) receivers_box(opt);
     JobSystem inline_jobs(0);
     ShadowFrame frame;
     ShadowCaster caster{&f.adjacency, {}};
     size_t i = 0;
     for (auto _ : state) {
         caster.positions = f.frame(i++);
-        build_shadow_frame(inline_jobs, {&caster, 1}, {&f.light, 1}, opt, frame);
-        benchmark::DoNotOptimize(frame.lights[0].wedges.gpu_wedges.data());
+        build_shadow_frame(inline_jobs, {&caster, 1}, {&f.light, 1}, {glm::vec3(0, 0, 8), 0.1f},
+                           opt, frame);
+        benchmark::DoNotOptimize(frame.merged.wedges.data());
     }
-    counters(state, frame.lights[0], f);
-    state.counters["silhouette_ms"] = frame.lights[0].timings.silhouette_ms;
-    state.counters["wedge_ms"] = frame.lights[0].timings.wedge_ms;
-    state.counters["planes_ms"] = frame.planes_ms;
+    counters(state, frame.merged.lights[0], f);
+    state.counters["silhouette_ms"] = frame.timings.silhouette_ms;
+    state.counters["wedge_ms"] = frame.timings.wedge_ms;
+    state.counters["planes_ms"] = frame.timings.planes_ms;
+    state.counters["merge_ms"] = frame.timings.merge_ms;
 }
 void BM_Light_Total_Fast(benchmark::State& s) {
-    light_total(s, false);
+    light_total(s, Silhouettes::Fast, Hulls::Infinite);
 }
 void BM_Light_Total_Reference(benchmark::State& s) {
-    light_total(s, true);
+    light_total(s, Silhouettes::Reference, Hulls::Infinite);
+}
+void BM_Light_Total_Clipped(benchmark::State& s) {
+    light_total(s, Silhouettes::Fast, Hulls::Clipped);
 }
 BENCHMARK(BM_Light_Total_Fast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Light_Total_Reference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Light_Total_Clipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Several lights in parallel on the job system (args: caster, lights, worker threads).
-void BM_Frame_MultiLight(benchmark::State& state) {
+// The frame on the job system (args: caster kind, lights, casters, worker threads, split 0 =
+// pairs, 1 = lights). Every caster is the fixture's mesh; the hulls are cut to the receivers' box.
+void BM_Frame(benchmark::State& state) {
     const Fixture& f = fixture(int(state.range(0)));
-    const int lights = int(state.range(1));
-    JobSystem jobs(int(state.range(2)));
+    const int lights = int(state.range(1)), casters = int(state.range(2));
+    JobSystem jobs(int(state.range(3)));
     std::vector<ShadowLight> ls;
     for (int l = 0; l < lights; ++l)
         ls.push_back({glm::vec3(6.0f * std::cos(l * 1.7f), 6.0f * std::sin(l * 1.7f), 7.0f), 0.5f});
-    ShadowOptions opt;
+    BuildSettings opt;
+    receivers_box(opt);
+    opt.split = state.range(4) == 0 ? JobSplit::Pairs : JobSplit::Lights;
     ShadowFrame frame;
-    ShadowCaster caster{&f.adjacency, {}};
+    std::vector<ShadowCaster> cs(size_t(casters), ShadowCaster{&f.adjacency, {}});
     size_t i = 0;
     for (auto _ : state) {
-        caster.positions = f.frame(i++);
-        build_shadow_frame(jobs, {&caster, 1}, ls, opt, frame);
-        benchmark::DoNotOptimize(frame.lights[0].wedges.gpu_wedges.data());
+        for (ShadowCaster& c : cs)
+            c.positions = f.frame(i++);
+        build_shadow_frame(jobs, cs, ls, {glm::vec3(0, 0, 8), 0.1f}, opt, frame);
+        benchmark::DoNotOptimize(frame.merged.wedges.data());
     }
-    size_t wedges = 0;
-    for (const LightShadow& l : frame.lights)
-        wedges += l.wedges.wedges.size();
-    state.counters["wedges_total"] = double(wedges);
+    state.counters["wedges_total"] = double(frame.merged.wedges.size());
     state.counters["threads"] = double(jobs.concurrency());
 }
-BENCHMARK(BM_Frame_MultiLight)
-    ->Args({0, 4, 0})
-    ->Args({0, 4, 1})
-    ->Args({1, 4, 0})
-    ->Args({1, 4, 1})
+BENCHMARK(BM_Frame)
+    ->ArgNames({"caster", "lights", "casters", "workers", "split"})
+    ->Args({0, 4, 1, 0, 0})
+    ->Args({0, 4, 1, 1, 0})
+    ->Args({0, 4, 1, 1, 1})
+    ->Args({1, 4, 1, 1, 0})
+    ->Args({1, 4, 1, 1, 1})
+    ->Args({1, 1, 4, 1, 0})
+    ->Args({1, 1, 4, 1, 1})
+    ->Args({1, 3, 4, 1, 0})
+    ->Args({1, 3, 4, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -27,31 +27,45 @@ struct Caster {
     ShadowCaster view() const { return ShadowCaster{&adjacency, mesh.positions}; }
 };
 
-// One light over a set of casters, run inline.
+// One light over a set of casters, through the frame pipeline (build_shadow_frame), inline.
+// `wedges` is the light's output of every caster, concatenated in caster order, as the frame's
+// GPU arrays are.
 struct LightRun {
     std::vector<ShadowCaster> casters;
-    std::vector<TrianglePlanes> planes;
-    LightScratch scratch;
+    ShadowFrame frame;
+    BuildSettings options;
+    WedgeOutput wedges;
     LightShadow out;
-    ShadowOptions options;
 
-    void run(const std::vector<const Caster*>& cs, const ShadowLight& light) {
+    void run(const std::vector<const Caster*>& cs, const ShadowLight& light,
+             glm::vec3 eye = glm::vec3(0.0f)) {
         casters.clear();
         for (const Caster* c : cs)
             casters.push_back(c->view());
-        planes.resize(casters.size());
-        for (size_t i = 0; i < casters.size(); ++i)
-            compute_triangle_planes(*casters[i].adjacency, casters[i].positions, planes[i]);
-        LightShadowJob job;
-        job.casters = casters;
-        job.planes = planes;
-        job.light = light;
-        job.options = &options;
-        job.scratch = &scratch;
-        job.output = &out;
-        run_light_shadow_job(job);
+        JobSystem inline_jobs(0);
+        build_shadow_frame(inline_jobs, casters, {&light, 1}, {eye, 0.0f}, options, frame);
+        out = frame.lights[0];
+        wedges.clear();
+        for (const CasterShadow& c : out.casters) {
+            const WedgeOutput& w = c.wedges;
+            const uint32_t wedge_base = uint32_t(wedges.gpu_wedges.size());
+            const uint32_t vertex_base = uint32_t(wedges.hull_vertices.size());
+            wedges.wedges.insert(wedges.wedges.end(), w.wedges.begin(), w.wedges.end());
+            wedges.gpu_wedges.insert(wedges.gpu_wedges.end(), w.gpu_wedges.begin(),
+                                     w.gpu_wedges.end());
+            for (GpuWedgeVertex v : w.hull_vertices) {
+                v.wedge += wedge_base;
+                wedges.hull_vertices.push_back(v);
+            }
+            for (uint32_t i : w.hull_indices)
+                wedges.hull_indices.push_back(i + vertex_base);
+            wedges.hull_faces.insert(wedges.hull_faces.end(), w.hull_faces.begin(),
+                                     w.hull_faces.end());
+            wedges.stats += w.stats;
+            wedges.loop_count += w.loop_count;
+        }
     }
-    const std::vector<GpuWedge>& gpu() const { return out.wedges.gpu_wedges; }
+    const std::vector<GpuWedge>& gpu() const { return wedges.gpu_wedges; }
     bool inside_any_wedge(glm::vec3 p) const {
         for (const GpuWedge& w : gpu())
             if (li::wedge_contains(w, p)) return true;

@@ -24,7 +24,7 @@ void expect_sane(const char* name, const std::vector<const Caster*>& cs, const S
                             w.cut_right, w.left_dir, w.right_dir, w.edge_dir, w.recip})
             ASSERT_TRUE(finite4(v)) << name;
     }
-    for (const GpuWedgeVertex& v : run.out.wedges.hull_vertices)
+    for (const GpuWedgeVertex& v : run.wedges.hull_vertices)
         ASSERT_TRUE(finite4(v.position)) << name;
     Rng rng(seed);
     for (int i = 0; i < 300; ++i) {
@@ -61,7 +61,7 @@ TEST(ShadowDegenerate, CollinearSilhouetteEdges) {
     for (float r : {0.0f, 0.2f, 1.5f}) {
         LightRun run;
         run.run({&c}, ShadowLight{{0.2f, 0.1f, 5.0f}, r});
-        EXPECT_GT(run.out.wedges.stats.side_fallbacks, 0u); // collinear joints take the fallback
+        EXPECT_GT(run.wedges.stats.side_fallbacks, 0u); // collinear joints take the fallback
         expect_sane("collinear", {&c}, ShadowLight{{0.2f, 0.1f, 5.0f}, r}, 2);
     }
 }
@@ -85,7 +85,7 @@ TEST(ShadowDegenerate, LightInsideOrLargerThanTheCaster) {
     // nothing, as with stencil shadow volumes).
     LightRun inside;
     inside.run({&c}, ShadowLight{{0.1f, 0.2f, 0.0f}, 0.3f});
-    EXPECT_EQ(inside.out.silhouette_edges, 0u);
+    EXPECT_EQ(inside.frame.merged.lights[0].silhouette_edges, 0u);
     expect_sane("inside", {&c}, ShadowLight{{0.1f, 0.2f, 0.0f}, 0.3f}, 5);
     // Much larger than the caster, and containing it.
     expect_sane("huge light", {&c}, ShadowLight{{0.0f, 0.5f, 4.0f}, 3.5f}, 6);
@@ -117,24 +117,24 @@ TEST(ShadowDegenerate, NonFiniteDeformedPositionsAreDroppedNotPropagated) {
     ShadowCaster caster{&c.adjacency, bad};
     TrianglePlanes planes;
     compute_triangle_planes(c.adjacency, bad, planes);
-    LightScratch scratch;
-    LightShadow out;
-    ShadowOptions opt;
-    LightShadowJob job{{&caster, 1}, {&planes, 1}, ShadowLight{{0, 0, 5}, 0.5f},
-                       &opt,         &scratch,     &out};
-    run_light_shadow_job(job);
+    PairScratch scratch;
+    CasterShadow out;
+    BuildSettings opt;
+    PairShadowJob job{&caster, &planes, ShadowLight{{0, 0, 5}, 0.5f}, glm::vec3(0.0f),
+                      &opt,    &scratch, &out};
+    run_pair_shadow_job(job);
     // A triangle with a non-finite corner has a non-finite plane, never faces the light, and so
     // never reaches the silhouette: the rest of the mesh still casts, with finite wedges.
     EXPECT_GT(out.wedges.gpu_wedges.size(), 0u);
     for (const GpuWedge& w : out.wedges.gpu_wedges)
         ASSERT_TRUE(finite4(w.front) && finite4(w.recip));
-    for (const SilhouetteEdge& e : out.casters[0].silhouette) {
+    for (const SilhouetteEdge& e : out.silhouette) {
         ASSERT_TRUE(std::isfinite(bad[c.adjacency.position_index(e.v0)].x));
         ASSERT_TRUE(std::isfinite(bad[c.adjacency.position_index(e.v1)].x));
     }
     // A non-finite light: nothing faces it, nothing is built.
     job.light = ShadowLight{{std::nanf(""), 0, 5}, 0.5f};
-    run_light_shadow_job(job);
+    run_pair_shadow_job(job);
     EXPECT_EQ(out.wedges.gpu_wedges.size(), 0u);
     // Non-finite loop points handed to the wedge builder directly are dropped and counted.
     WedgeScratch ws;
@@ -150,8 +150,8 @@ TEST(ShadowDegenerate, WedgeBudgetIsEnforcedAndCounted) {
     LightRun run;
     run.options.wedges.max_wedges = 10;
     run.run({&c}, ShadowLight{{0.3f, 0.2f, 5.0f}, 0.5f});
-    EXPECT_EQ(run.out.wedges.wedges.size(), 10u);
-    EXPECT_GT(run.out.wedges.stats.dropped_over_budget, 0u);
+    EXPECT_EQ(run.wedges.wedges.size(), 10u);
+    EXPECT_GT(run.wedges.stats.dropped_over_budget, 0u);
 }
 
 } // namespace

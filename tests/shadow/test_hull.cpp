@@ -3,6 +3,8 @@
 // point outside to a point inside crosses exactly one front-facing triangle.
 #include "helpers.hpp"
 
+#include "penumbra/shadow/hull.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -36,9 +38,9 @@ HullCase hull_cases() {
         for (const ShadowLight& l : ls) {
             LightRun run;
             run.run({c.get()}, l);
-            EXPECT_EQ(run.out.wedges.stats.hull_failures, 0u);
-            hc.wedges.insert(hc.wedges.end(), run.out.wedges.wedges.begin(),
-                             run.out.wedges.wedges.end());
+            EXPECT_EQ(run.wedges.stats.hull_failures, 0u);
+            hc.wedges.insert(hc.wedges.end(), run.wedges.wedges.begin(),
+                             run.wedges.wedges.end());
             hc.gpu.insert(hc.gpu.end(), run.gpu().begin(), run.gpu().end());
         }
     for (float r : {0.3f, 2.0f}) { // acute triangles: corner wedges
@@ -223,7 +225,7 @@ TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
     Caster c(uv_sphere(glm::vec3(0), 1.0f, 16, 8));
     LightRun run;
     run.run({&c}, ShadowLight{{1.0f, 2.0f, 5.0f}, 0.5f});
-    const WedgeOutput& out = run.out.wedges;
+    const WedgeOutput& out = run.wedges;
     ASSERT_EQ(out.hull_indices.size() % 3, 0u);
     EXPECT_EQ(out.hull_indices.size(), 3u * out.stats.hull_triangles);
     EXPECT_EQ(out.hull_faces.size(), out.stats.hull_triangles);
@@ -247,9 +249,9 @@ TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
     LightRun off;
     off.options.wedges.build_hulls = false;
     off.run({&c}, ShadowLight{{1.0f, 2.0f, 5.0f}, 0.5f});
-    EXPECT_TRUE(off.out.wedges.hull_indices.empty());
-    EXPECT_TRUE(off.out.wedges.hull_vertices.empty());
-    EXPECT_EQ(off.out.wedges.wedges.size(), out.wedges.size());
+    EXPECT_TRUE(off.wedges.hull_indices.empty());
+    EXPECT_TRUE(off.wedges.hull_vertices.empty());
+    EXPECT_EQ(off.wedges.wedges.size(), out.wedges.size());
 }
 
 // ---- Hulls cut to the receivers' box (clip_hull_to_box, clip_wedge_hull) ----

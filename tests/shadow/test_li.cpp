@@ -171,12 +171,11 @@ TEST(ShadowLi, ClearValueIsUnclampedAndThePixelValueClamped) {
     // one of the umbras must still read 0, not 1.
     StraightEdge se(0.5f);
     std::vector<GpuWedge> twice = {*se.edge, *se.edge};
-    const glm::vec3 c = se.light.centre;
     const glm::vec3 eye(-3, 0, 0); // behind the occluder: 2 caps crossed from the light
     float clear = li::li_clear_value(2);
     EXPECT_EQ(clear, -1.0f);
-    EXPECT_EQ(li::eye_visibility(twice.data(), 2, c, eye, 2, false), -1.0f);
-    EXPECT_EQ(li::light_visibility(twice.data(), 2, c, eye, 2, false), 0.0f);
+    EXPECT_EQ(li::eye_visibility(twice.data(), 2, eye, 2, false), -1.0f);
+    EXPECT_EQ(li::clamp01(li::eye_visibility(twice.data(), 2, eye, 2, false)), 0.0f);
     // A lit pixel: both quads crossed back out, +2.
     EXPECT_EQ(li::segment_visibility(twice.data(), 2, clear, eye, glm::vec3(3, 0, 0), false), 1.0f);
     // Leaving only one of two distinct umbras reads 0; a clamped clear value would read 1.

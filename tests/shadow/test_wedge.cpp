@@ -43,7 +43,7 @@ void for_each_run(F f) {
         for (const ShadowLight& l : s.lights) {
             LightRun run;
             run.run({c.get()}, l);
-            ASSERT_GT(run.out.wedges.wedges.size(), 0u);
+            ASSERT_GT(run.wedges.wedges.size(), 0u);
             f(run, *c, l);
         }
 }
@@ -63,7 +63,7 @@ std::vector<std::pair<size_t, size_t>> loop_ranges(const std::vector<Wedge>& w) 
 
 TEST(ShadowWedge, EveryPlaneContainsItsEdgeAndItsLightPoint) {
     for_each_run([](const LightRun& run, const Caster&, const ShadowLight& l) {
-        for (const Wedge& w : run.out.wedges.wedges) {
+        for (const Wedge& w : run.wedges.wedges) {
             const float tol = 2e-5f * (1.0f + glm::length(w.a - l.centre));
             EXPECT_NEAR(dist(w.front, w.a), 0.0f, tol);
             EXPECT_NEAR(dist(w.front, w.b), 0.0f, tol);
@@ -83,7 +83,7 @@ TEST(ShadowWedge, EveryPlaneContainsItsEdgeAndItsLightPoint) {
             if (l.radius > 0.0f) {
                 EXPECT_GT(dist(w.front, l.centre), 0.0f);
                 EXPECT_FALSE(
-                    li::wedge_contains(run.gpu()[&w - run.out.wedges.wedges.data()], l.centre));
+                    li::wedge_contains(run.gpu()[&w - run.wedges.wedges.data()], l.centre));
             }
         }
     });
@@ -97,7 +97,7 @@ TEST(ShadowWedge, EdgesWhoseLinePiercesTheLightStayWedges) {
     LightRun run;
     run.run({&tri}, ShadowLight{glm::vec3(0), 0.5f});
     int through = 0, others = 0;
-    for (const Wedge& w : run.out.wedges.wedges) {
+    for (const Wedge& w : run.wedges.wedges) {
         if (w.kind != WedgeKind::Edge) continue;
         const float d = glm::length(glm::cross(w.a, w.edge_dir)); // the light is at the origin
         const glm::vec3 q = glm::normalize(glm::vec3(w.quad));
@@ -119,7 +119,7 @@ TEST(ShadowWedge, EdgesWhoseLinePiercesTheLightStayWedges) {
 
 TEST(ShadowWedge, AdjacentWedgesShareSidePlanesAndDirectionsExactly) {
     for_each_run([](const LightRun& run, const Caster&, const ShadowLight&) {
-        const auto& w = run.out.wedges.wedges;
+        const auto& w = run.wedges.wedges;
         for (auto [b, e] : loop_ranges(w)) {
             ASSERT_GE(e - b, 3u);
             for (size_t i = b; i < e; ++i) {
@@ -147,7 +147,7 @@ TEST(ShadowWedge, SidePlanesContainTheLightRayThroughTheirVertex) {
     size_t joints = 0, steered = 0;
     double worst_rel = 0.0;
     for_each_run([&](const LightRun& run, const Caster&, const ShadowLight& l) {
-        const auto& w = run.out.wedges.wedges;
+        const auto& w = run.wedges.wedges;
         for (auto [b, e] : loop_ranges(w))
             for (size_t i = b; i < e; ++i) {
                 const Wedge& x = w[i];
@@ -196,7 +196,7 @@ TEST(ShadowWedge, SIsOneOnTheFrontPlaneAndZeroOnTheBackPlane) {
     size_t samples = 0;
     for_each_run([&](const LightRun& run, const Caster&, const ShadowLight& l) {
         if (l.radius == 0.0f) return;
-        const auto& w = run.out.wedges.wedges;
+        const auto& w = run.wedges.wedges;
         for (size_t i = 0; i < w.size(); i += 7) {
             const GpuWedge& g = run.gpu()[i];
             for (glm::vec3 p : points_inside(g, w[i], l.centre, rng, 4)) {
@@ -236,7 +236,7 @@ TEST(ShadowWedge, SAndLiAreContinuousAcrossSharedSidePlanes) {
     std::vector<double> all;
     for_each_run([&](const LightRun& run, const Caster&, const ShadowLight& l) {
         if (l.radius == 0.0f) return;
-        const auto& w = run.out.wedges.wedges;
+        const auto& w = run.wedges.wedges;
         for (auto [b, e] : loop_ranges(w))
             for (size_t i = b; i < e; i += 2) {
                 size_t j = i + 1 < e ? i + 1 : b;
@@ -281,8 +281,8 @@ TEST(ShadowWedge, SAndLiAreContinuousAcrossSharedSidePlanes) {
 TEST(ShadowWedge, RadiusZeroGivesTheHardShadowVolumeQuads) {
     for_each_run([](const LightRun& run, const Caster&, const ShadowLight& l) {
         if (l.radius != 0.0f) return;
-        EXPECT_EQ(run.out.wedges.stats.corner_wedges, 0u);
-        for (const Wedge& w : run.out.wedges.wedges) {
+        EXPECT_EQ(run.wedges.stats.corner_wedges, 0u);
+        for (const Wedge& w : run.wedges.wedges) {
             EXPECT_EQ(w.back, -w.front); // bit for bit
             EXPECT_NEAR(glm::length(glm::vec3(w.front) - w.quad_normal), 0.0f, 1e-6f);
             // The quad plane contains the light centre and the edge.

@@ -1,16 +1,12 @@
 penumbra_test(shadow_gpu
   SOURCES test_wedge_pass.cpp test_reference_passes.cpp test_analytic_row.cpp test_robustness.cpp
           ../render/scene_fixture.cpp
-  DEPS penumbra::shadow_gpu penumbra::render penumbra::scene penumbra_gl_testing
+  DEPS penumbra::pipeline penumbra_gl_testing
   LABELS gl)
 penumbra_benchmark(li_pass
   SOURCES bench_li_pass.cpp ../render/scene_fixture.cpp
-  DEPS penumbra::shadow_gpu penumbra::render penumbra::scene penumbra::assets penumbra_gl_testing)
+  DEPS penumbra::pipeline penumbra::assets penumbra_gl_testing)
 if(TARGET bench_li_pass)
   target_compile_definitions(bench_li_pass PRIVATE
     PENUMBRA_GENERATED_CONTENT="${CMAKE_BINARY_DIR}/content")
 endif()
-# The shadow-method parser (shadow_method.hpp): pure string work, no GL context.
-penumbra_test(shadow_method
-  SOURCES test_shadow_method.cpp
-  DEPS penumbra::shadow_gpu)

@@ -14,8 +14,7 @@
 #include "penumbra/gpu/gl.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "testing/paths.hpp"
 
 #include <benchmark/benchmark.h>
@@ -61,11 +60,14 @@ void BM_WedgeLiPass(benchmark::State& state) {
         state.SkipWithError(r.error().message.c_str());
         return;
     }
-    shadow::ShadowSystem shadows;
-    shadows.settings().li_mode = shadow::LiMode::PerLight;
-    shadows.settings().wedges.clip_hulls = state.range(1) != 0;
-    shadow::WedgeLiPass pass(shadows);
-    (*r)->set_visibility_pass(&pass);
+    pipeline::FramePipeline frame(**r);
+    frame.li().mode = shadow::LiMode::PerLight;
+    frame.shadows().settings().wedges.clip_hulls = state.range(1) != 0;
+    if (auto m = frame.set_method({.kind = shadow::MethodKind::Wedges}); !m) {
+        state.SkipWithError(m.error().message.c_str());
+        return;
+    }
+    const shadow::ShadowSystem& shadows = frame.shadows();
     auto cam = scene::find_camera(reg, "main");
     scene::CameraView view =
         cam ? scene::make_view(reg.get<scene::WorldTransform>(*cam).value,
@@ -78,8 +80,7 @@ void BM_WedgeLiPass(benchmark::State& state) {
     int frames = 0;
     for (auto _ : state) {
         Stopwatch sw;
-        shadows.update(reg, jobs, view.position, 0.2f);
-        (*r)->render(reg, view);
+        frame.run(reg, jobs, view);
         glFinish();
         frame_ms += sw.elapsed_ms();
         for (const auto& p : (*r)->timer().latest())

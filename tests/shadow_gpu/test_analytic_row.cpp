@@ -13,8 +13,7 @@
 #include "penumbra/ecs/registry.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "testing/paths.hpp"
 
 #include <glm/geometric.hpp>
@@ -89,11 +88,10 @@ protected:
         auto r = render::Renderer::create(o);
         EXPECT_TRUE(r) << (r ? "" : r.error().message);
         if (!r) return {};
-        shadow::ShadowSystem shadows;
-        shadows.settings().li_mode = shadow::LiMode::PerLight;
-        shadows.settings().falloff = falloff;
-        shadow::WedgeLiPass pass(shadows);
-        (*r)->set_visibility_pass(&pass);
+        pipeline::FramePipeline frame(**r);
+        frame.li().mode = shadow::LiMode::PerLight;
+        frame.li().falloff = falloff;
+        EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges}));
         // The edge's shadow on the ground, and a camera beside the occluder looking at it (its
         // row of pixels through the image centre runs across the penumbra).
         const glm::dvec3 c(light);
@@ -101,8 +99,7 @@ protected:
         const glm::vec3 target(float(x_shadow), 0.0f, 0.0f);
         const glm::vec3 eye = target + glm::vec3(0.0f, 2.0f, 8.0f);
         const scene::CameraView view = scene::look_at(eye, target, {0.5f, 0.1f}, size, size);
-        shadows.update(reg, jobs_, view.position, 0.2f);
-        (*r)->render(reg, view);
+        frame.run(reg, jobs_, view);
         const auto li = (*r)->read_li(0);
         const auto depth = (*r)->read_depth();
         RowResult res;

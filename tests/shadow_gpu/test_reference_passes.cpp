@@ -10,7 +10,7 @@
 #include "penumbra/shadow/hh_pass.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
 #include "penumbra/shadow/reference.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "testing/paths.hpp"
 
@@ -27,8 +27,9 @@ protected:
     struct Rig {
         ecs::Registry reg;
         std::unique_ptr<render::Renderer> renderer;
-        shadow::ShadowSystem shadows;
+        std::unique_ptr<pipeline::FramePipeline> frame;
         scene::CameraView view;
+        shadow::ShadowSystem& shadows() { return frame->shadows(); }
         int w = 0, h = 0;
     };
 
@@ -43,6 +44,9 @@ protected:
         EXPECT_TRUE(r) << (r ? "" : r.error().message);
         if (!r) return nullptr;
         rig->renderer = std::move(*r);
+        rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
+        // Wedges keep the shadow system updating; each test plugs its own pass in.
+        EXPECT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges}));
         auto cam = scene::find_camera(rig->reg, "main");
         scene::CameraParams p{rig->reg.get<scene::CameraComponent>(*cam).camera.yfov, 0.1f};
         rig->view = scene::make_view(rig->reg.get<scene::WorldTransform>(*cam).value, p, w, h);
@@ -50,9 +54,8 @@ protected:
         return rig;
     }
     void frame(Rig& rig, render::VisibilityPass* pass) {
-        rig.shadows.update(rig.reg, jobs_, rig.view.position, 0.2f);
         rig.renderer->set_visibility_pass(pass);
-        rig.renderer->render(rig.reg, rig.view);
+        rig.frame->run(rig.reg, jobs_, rig.view);
     }
     // World position of pixel i (top row first) or nothing where no surface was hit.
     std::optional<glm::vec3> world(const Rig& rig, const std::vector<float>& depth, size_t i) {
@@ -72,8 +75,8 @@ TEST_F(ReferencePassTest, HhWithRadiusZeroEqualsTheHardVolumes) {
     rig->reg.view<scene::WorldGeometry>().each([](scene::WorldGeometry& g) {
         if (g.indices.size() == 6) g.casts_shadows = false; // closed casters only
     });
-    rig->shadows.settings().build_volumes = true;
-    shadow::VolumeLiPass hard(rig->shadows);
+    rig->shadows().settings().build_volumes = true;
+    shadow::VolumeLiPass hard(rig->shadows().frame(), rig->shadows().li());
     shadow::HeckbertHerfPass hh({.samples = 64});
     frame(*rig, &hard);
     auto a = rig->renderer->read_li(0);

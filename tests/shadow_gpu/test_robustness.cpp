@@ -15,7 +15,7 @@
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/hh_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 #include "testing/paths.hpp"
 
@@ -70,21 +70,18 @@ protected:
         EXPECT_TRUE(r) << (r ? "" : r.error().message);
         if (!r) return {};
         const scene::CameraView view = scene::look_at(s.eye, s.target, {0.9f, s.znear}, kW, kH);
-        shadow::ShadowSystem shadows;
-        shadows.settings().li_mode = shadow::LiMode::PerLight;
-        shadow::WedgeLiPass wedges(shadows);
-        shadow::HeckbertHerfPass hh({.samples = s.hh_samples, .li_mode = shadow::LiMode::PerLight});
-        const float near_radius = s.znear * 2.0f;
-        shadows.update(reg, jobs_, view.position, near_radius);
-        const size_t lights = shadows.frame().lights.size();
-        (*r)->set_visibility_pass(&wedges);
-        (*r)->render(reg, view);
+        pipeline::FramePipeline frame(**r);
+        frame.li().mode = shadow::LiMode::PerLight;
+        EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges}));
+        frame.run(reg, jobs_, view);
+        const size_t lights = frame.shadows().frame().lights.size();
         std::vector<std::vector<float>> w;
         for (size_t k = 0; k < lights; ++k)
             w.push_back((*r)->read_li(int(k)));
         const auto depth = (*r)->read_depth();
-        (*r)->set_visibility_pass(&hh);
-        (*r)->render(reg, view);
+        EXPECT_TRUE(frame.set_method(
+            {.kind = shadow::MethodKind::HeckbertHerf, .samples = int(s.hh_samples)}));
+        frame.run(reg, jobs_, view);
         std::vector<Outcome> out(lights);
         for (size_t k = 0; k < lights; ++k) {
             const auto ref = (*r)->read_li(int(k));
@@ -162,7 +159,7 @@ TEST_F(RobustnessTest, CameraInsideTheUmbra) {
     const glm::vec3 l(-1.5f, 4.0f, 2.0f), box(-1.0f, 0.9f, 0.2f);
     const glm::vec3 eye = box + (box - l) * ((0.9f - 0.12f) / 3.1f);
     // Near the ground most of this view is penumbra, where the wedges' interpolation error lives
-    // (issue 5: ~6 % mean there): the mean bound is looser, the gross-error bound is not. A wrong
+    // (~6 % mean there): the mean bound is looser, the gross-error bound is not. A wrong
     // clear value for the camera would put most pixels off by a whole light.
     check({"camera in umbra", fixture(0.3f, 1), eye, kSphere, 0.03f, 256, 0.06});
 }
@@ -180,7 +177,7 @@ TEST_F(RobustnessTest, CameraInsideAPenumbraWithWedgesCrossingTheNearPlane) {
     float vis = 0.0f;
     for (float t = 0.0f; t < 1.5f; t += 0.01f) {
         eye = umbra + glm::vec3(t, 0.0f, 0.0f);
-        shadows.update(reg, jobs_, eye, 0.1f);
+        shadows.update(reg, jobs_, scene::frame_lights(reg), eye, 0.1f);
         vis = shadows.visibility(0, eye);
         if (vis > 0.3f && vis < 0.7f) break;
     }

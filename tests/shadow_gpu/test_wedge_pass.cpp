@@ -8,7 +8,7 @@
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/li_eval.hpp"
 #include "penumbra/shadow/point_volume.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 #include "testing/golden.hpp"
@@ -27,8 +27,9 @@ protected:
     struct Rig {
         ecs::Registry reg;
         std::unique_ptr<render::Renderer> renderer;
-        shadow::ShadowSystem shadows;
-        std::unique_ptr<shadow::WedgeLiPass> pass;
+        std::unique_ptr<pipeline::FramePipeline> frame;
+        render::VisibilityPass* pass = nullptr; // the wedges' pass
+        shadow::ShadowSystem& shadows() { return frame->shadows(); }
         scene::CameraView view;
     };
 
@@ -43,8 +44,9 @@ protected:
         EXPECT_TRUE(r) << (r ? "" : r.error().message);
         if (!r) return nullptr;
         rig->renderer = std::move(*r);
-        rig->pass = std::make_unique<shadow::WedgeLiPass>(rig->shadows);
-        rig->renderer->set_visibility_pass(rig->pass.get());
+        rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
+        EXPECT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges}));
+        rig->pass = rig->renderer->visibility_pass();
         auto cam = scene::find_camera(rig->reg, "main");
         scene::CameraParams p{rig->reg.get<scene::CameraComponent>(*cam).camera.yfov, 0.1f};
         rig->view = scene::make_view(rig->reg.get<scene::WorldTransform>(*cam).value, p, w, h);
@@ -52,8 +54,7 @@ protected:
     }
 
     void frame(Rig& rig) {
-        rig.shadows.update(rig.reg, jobs_, rig.view.position, 0.2f);
-        rig.renderer->render(rig.reg, rig.view);
+        rig.frame->run(rig.reg, jobs_, rig.view);
     }
 
     JobSystem jobs_{1};
@@ -62,10 +63,10 @@ protected:
 TEST_F(WedgePassTest, GpuMatchesCpuSpecificationPerPixel) {
     auto rig = make({0.3f, 2, true}, 128, 96);
     ASSERT_TRUE(rig);
-    rig->shadows.settings().li_mode = shadow::LiMode::Both;
-    rig->shadows.settings().round_li = false; // compare the exact sums
+    rig->shadows().li().mode = shadow::LiMode::Both;
+    rig->shadows().li().round = false; // compare the exact sums
     frame(*rig);
-    const auto& f = rig->shadows.frame();
+    const auto& f = rig->shadows().frame();
     ASSERT_EQ(f.lights.size(), 2u);
     auto depth = rig->renderer->read_depth();
     int w = 128, h = 96;
@@ -113,8 +114,8 @@ TEST_F(WedgePassTest, GpuMatchesCpuSpecificationPerPixel) {
 TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {
     auto rig = make({0.3f, 2, true}, 96, 72);
     ASSERT_TRUE(rig);
-    rig->shadows.settings().li_mode = shadow::LiMode::Both;
-    rig->shadows.settings().round_li = false;
+    rig->shadows().li().mode = shadow::LiMode::Both;
+    rig->shadows().li().round = false;
     frame(*rig);
     auto l0 = rig->renderer->read_li(0), l1 = rig->renderer->read_li(1);
     auto mix = rig->renderer->read_li(render::kMixLayer);
@@ -135,14 +136,14 @@ TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {
 TEST_F(WedgePassTest, BothModeEqualsThePerLightAndMixModes) {
     auto rig = make({0.3f, 2, true}, 96, 72);
     ASSERT_TRUE(rig);
-    rig->shadows.settings().li_mode = shadow::LiMode::Both;
+    rig->shadows().li().mode = shadow::LiMode::Both;
     frame(*rig);
     auto b0 = rig->renderer->read_li(0), b1 = rig->renderer->read_li(1);
     auto bmix = rig->renderer->read_li(render::kMixLayer);
-    rig->shadows.settings().li_mode = shadow::LiMode::PerLight;
+    rig->shadows().li().mode = shadow::LiMode::PerLight;
     frame(*rig);
     auto p0 = rig->renderer->read_li(0), p1 = rig->renderer->read_li(1);
-    rig->shadows.settings().li_mode = shadow::LiMode::Mix;
+    rig->shadows().li().mode = shadow::LiMode::Mix;
     frame(*rig);
     auto mix = rig->renderer->read_li(render::kMixLayer);
     ASSERT_EQ(b0.size(), p0.size());
@@ -161,7 +162,7 @@ TEST_F(WedgePassTest, ShadowsDarkenTheImageOnlyWhereLIIsLow) {
     rig->renderer->set_visibility_pass(nullptr);
     frame(*rig);
     Image8 no_shadow = rig->renderer->read_color();
-    rig->renderer->set_visibility_pass(rig->pass.get());
+    rig->renderer->set_visibility_pass(rig->pass);
     frame(*rig);
     Image8 shadowed = rig->renderer->read_color();
     auto li = rig->renderer->read_li(0);
@@ -208,15 +209,15 @@ protected:
         rig.reg.view<scene::WorldGeometry>().each([](scene::WorldGeometry& g) {
             if (g.indices.size() == 6) g.casts_shadows = false;
         });
-        rig.shadows.settings().li_mode = shadow::LiMode::PerLight;
-        rig.shadows.settings().build_volumes = true;
-        shadow::VolumeLiPass volumes(rig.shadows);
+        rig.shadows().li().mode = shadow::LiMode::PerLight;
+        rig.shadows().settings().build_volumes = true;
+        shadow::VolumeLiPass volumes(rig.shadows().frame(), rig.shadows().li());
         frame(rig);
         auto wedges = rig.renderer->read_li(0);
         rig.renderer->set_visibility_pass(&volumes);
         frame(rig);
         auto stencil = rig.renderer->read_li(0);
-        rig.renderer->set_visibility_pass(rig.pass.get());
+        rig.renderer->set_visibility_pass(rig.pass);
         return {wedges, stencil};
     }
 };
@@ -243,9 +244,9 @@ TEST_F(HardShadowTest, RadiusZeroWedgesEqualStencilShadowVolumes) {
         shadowed += depth[i] > 0 && stencil[i] < 127.0f;
     std::printf("radius 0: %.4f%% of receiver pixels differ, %zu shadowed, eye LI %.2f, %u volume "
                 "verts, %u sil edges\n",
-                diff * 100.0, shadowed, rig->shadows.frame().lights[0].eye_li,
-                rig->shadows.frame().lights[0].volume_count,
-                rig->shadows.frame().lights[0].silhouette_edges);
+                diff * 100.0, shadowed, rig->shadows().frame().lights[0].eye_li,
+                rig->shadows().frame().lights[0].volume_count,
+                rig->shadows().frame().lights[0].silhouette_edges);
     EXPECT_GT(shadowed, 200u);
     EXPECT_LE(diff, 0.001);
 }
@@ -257,7 +258,7 @@ TEST_F(HardShadowTest, CameraInsideTheUmbraRadiusZeroStillEqualsStencil) {
     rig->view = scene::look_at({-1.2f, 0.15f, 0.3f}, {2.0f, 0.0f, -1.0f}, {1.0f, 0.05f}, 160, 120);
     auto [wedges, stencil] = both(*rig);
     auto depth = rig->renderer->read_depth();
-    const auto& r = rig->shadows.frame().lights[0];
+    const auto& r = rig->shadows().frame().lights[0];
     EXPECT_LT(r.eye_li, 0.5f) << "the camera should be in the umbra";
     double diff = differing_fraction(wedges, stencil, depth, rig->view);
     std::printf("camera in umbra, radius 0: %.4f%% differ (eye LI %.2f, %u near hull vertices)\n",
@@ -279,7 +280,7 @@ TEST(ShadowSystem, HardVolumesAreClosedAndWoundOutwards) {
     shadows.settings().build_wedges = false;
     shadows.settings().build_volumes = true;
     JobSystem jobs(1);
-    shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+    shadows.update(reg, jobs, scene::frame_lights(reg), {0.0f, 3.0f, 6.0f}, 0.1f);
     std::vector<glm::vec4> tris = shadows.frame().volume_vertices;
     ASSERT_GT(tris.size(), 300u);
     for (const auto& r : shadows.frame().lights)
@@ -294,12 +295,12 @@ TEST(ShadowSystem, RepeatedFramesGiveTheSameWedges) {
     scene::instantiate(reg, test::make_test_scene({0.3f, 2, true}));
     shadow::ShadowSystem shadows;
     JobSystem jobs(1);
-    shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+    shadows.update(reg, jobs, scene::frame_lights(reg), {0.0f, 3.0f, 6.0f}, 0.1f);
     auto first = shadows.timings();
     auto wedges = shadows.frame().wedges.size();
     ASSERT_GT(first.silhouette_edges, 0u);
     for (int i = 0; i < 3; ++i)
-        shadows.update(reg, jobs, {0.0f, 3.0f, 6.0f}, 0.1f);
+        shadows.update(reg, jobs, scene::frame_lights(reg), {0.0f, 3.0f, 6.0f}, 0.1f);
     EXPECT_EQ(shadows.timings().silhouette_edges, first.silhouette_edges);
     EXPECT_EQ(shadows.timings().wedges, first.wedges);
     EXPECT_EQ(shadows.frame().wedges.size(), wedges);

@@ -3,7 +3,7 @@
 #include "penumbra/core/clock.hpp"
 #include "penumbra/gpu/gl.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/shadow_method.hpp"
+#include "penumbra/shadow/method.hpp"
 
 #include <fmt/format.h>
 
@@ -52,9 +52,10 @@ Result<std::unique_ptr<Session>> Session::create(const SessionDesc& desc) {
     auto renderer = render::Renderer::create(ro);
     if (!renderer) return renderer.error();
     s->renderer_ = std::move(*renderer);
+    s->frame_ = std::make_unique<pipeline::FramePipeline>(*s->renderer_);
     scene::update_world_transforms(reg);
     s->view_ = scene::scene_view(reg, s->scene_, desc.width, desc.height);
-    s->shadows_.settings().li_mode = shadow::LiMode::Both;
+    s->frame_->li().mode = shadow::LiMode::Both;
     return s;
 }
 
@@ -65,23 +66,16 @@ std::string Session::renderer_string() {
 Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) {
     auto method = shadow::parse_shadow_method(m);
     if (!method) return method.error();
-    auto& st = shadows_.settings();
-    st.wedges.corner_wedges = cfg.corner_wedges;
+    frame_->shadows().settings().wedges.corner_wedges = cfg.corner_wedges;
     // wedges:falloff turns falloff on [§4.2] (closer to the circular segment of a straight edge
     // than the linear s: tests/shadow/test_analytic.cpp, mean 0.025 instead of 0.037); every
     // other method renders with the linear s.
-    st.falloff = false;
+    frame_->li().falloff = false;
     // none still fills the LI layers (fully lit), so its images and errors mean something.
-    auto setup = shadow::configure_shadow_method(*method, shadows_, *renderer_,
-                                                 {.pcss = cfg.pcss, .lit_li = true});
-    if (!setup) return setup.error();
-    const bool uses_system = (*setup)->needs_shadow_update();
+    if (auto s = frame_->set_method(*method, {.pcss = cfg.pcss, .lit_li = true}); !s)
+        return s.error();
     auto& reg = app_->registry();
-    const float near_radius = view_.znear * 2.0f;
-    auto frame = [&] {
-        if (uses_system) shadows_.update(reg, app_->jobs(), view_.position, near_radius);
-        renderer_->render(reg, view_);
-    };
+    auto frame = [&] { frame_->run(reg, app_->jobs(), view_); };
     Rendered r;
     r.method = m;
     if (cfg.frames <= 0) {
@@ -118,7 +112,7 @@ Result<Rendered> Session::render(const std::string& m, const MethodConfig& cfg) 
     mask_.assign(depth.size(), 0);
     for (size_t i = 0; i < depth.size(); ++i)
         mask_[i] = depth[i] > 0.0f;
-    return r; // *setup unplugs its pass
+    return r;
 }
 
 } // namespace penumbra::compare

@@ -1,7 +1,7 @@
 // One scene in one headless GL context, rendered with any shadow method: the shared core of the
 // comparison table, the PCSS sweep and the paper figures. A method is named as on the command
 // line and parsed by penumbra/shadow/shadow_method.hpp ("wedges", "wedges:falloff", "hard",
-// "hh:N", "pcss", "none"); each render returns the LI layers in [0,1] (lights first, the 255/n
+// "hh:N", "pcss", "none") and configured by FramePipeline::set_method; each render returns the LI layers in [0,1] (lights first, the 255/n
 // mix last) and, when timed, the median frame and shadow-pass milliseconds.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include "penumbra/core/image.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -65,7 +65,7 @@ private:
     std::unique_ptr<render::Renderer> renderer_;
     scene::LoadedScene scene_;
     scene::CameraView view_;
-    shadow::ShadowSystem shadows_;
+    std::unique_ptr<pipeline::FramePipeline> frame_;
     std::vector<uint8_t> mask_;
 };
 

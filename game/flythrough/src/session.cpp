@@ -7,10 +7,9 @@
 #include "penumbra/core/clock.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/debug_view.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
 
 #include <stb/stb_image_write.h>
 
@@ -125,28 +124,21 @@ Result<RunResult> Session::run(const RunSpec& spec) {
     if (renderer.width() != spec.width || renderer.height() != spec.height)
         renderer.resize(spec.width, spec.height);
 
-    auto shadows = std::make_unique<shadow::ShadowSystem>();
-    shadows->settings().falloff = spec.falloff;
-    shadows->settings().li_mode =
-        spec.li_per_light ? shadow::LiMode::PerLight : shadow::LiMode::Mix;
-    if (!spec.dump_li.empty()) shadows->settings().li_mode = shadow::LiMode::Both;
-    auto setup = configure_method(spec.method, *shadows, renderer, !spec.dump_li.empty());
-    if (!setup) return setup.error(); // before loading: unavailable methods fail fast
+    // A fresh shadow system per run; its pass and overlay leave the renderer with it.
+    pipeline::FramePipeline frame(renderer);
+    frame.li().falloff = spec.falloff;
+    frame.li().mode = spec.li_per_light ? shadow::LiMode::PerLight : shadow::LiMode::Mix;
+    if (!spec.dump_li.empty()) frame.li().mode = shadow::LiMode::Both;
+    // lit_li: with method none, --dump-li still fills every LI layer with 255 ("fully lit").
+    if (auto s = frame.set_method(spec.method, {.lit_li = !spec.dump_li.empty()}); !s)
+        return s.error(); // before loading: unavailable methods fail fast
     SceneOverrides ov{spec.light_count, spec.light_radius};
     auto loaded = spec.procedural_triangles > 0
                       ? load_procedural(reg, {spec.procedural_triangles, 0.3f}, ov)
                       : load_scene(reg, spec.scene, spec.camera, ov);
     if (!loaded) return loaded.error();
     animation::add_default_animators(reg);
-    animation::SkinningSystem skinning;
-
-    shadow::ShadowDebugView debug_view(*shadows);
-    if (spec.debug_wedges) renderer.add_overlay(&debug_view);
-    struct OverlayGuard {
-        render::Renderer& r;
-        render::OverlayPass* p;
-        ~OverlayGuard() { r.remove_overlay(p); }
-    } guard{renderer, &debug_view};
+    if (spec.debug_wedges) frame.set_debug_overlay(true, true);
 
     // The path, mapped into this scene's world space.
     std::optional<scene::CameraPath> path;
@@ -200,52 +192,44 @@ Result<RunResult> Session::run(const RunSpec& spec) {
             bool capture = false;
             alive = app_->frame([&](const app::FrameInfo&) {
                 Stopwatch sw;
-                scene::update_world_transforms(reg);
-                if (path)
+                auto path_lights = [&](ecs::Registry& r) {
+                    if (!path) return;
                     for (size_t k = 0; k < lights.size(); ++k) {
                         if (auto p = path->light_position(int(k), t))
-                            reg.get<scene::WorldTransform>(lights[k]).value[3] =
-                                glm::vec4(*p, 1.0f);
-                        if (auto r = path->light_radius(int(k), t))
-                            reg.get<scene::SphereLight>(lights[k]).radius = *r;
+                            r.get<scene::WorldTransform>(lights[k]).value[3] = glm::vec4(*p, 1.0f);
+                        if (auto rad = path->light_radius(int(k), t))
+                            r.get<scene::SphereLight>(lights[k]).radius = *rad;
                     }
-                skinning.update(reg, app_->jobs());
+                };
                 auto size = app_->context().framebuffer_size();
                 int w = options_.window ? size.x : spec.width;
                 int h = options_.window ? size.y : spec.height;
                 if (options_.window && (w != renderer.width() || h != renderer.height()) && w > 0 &&
                     h > 0)
                     renderer.resize(w, h);
-                scene::CameraView view;
-                if (path) {
+                auto camera = [&] {
+                    if (!path) return scene_camera(reg, *loaded, w, h);
                     scene::CameraPose pose = path->sample(t);
                     scene::CameraParams params = loaded->camera_params;
                     if (pose.yfov) params.yfov = *pose.yfov;
-                    view = scene::make_view(pose.world(), params, w, h);
-                } else {
-                    view = scene_camera(reg, *loaded, w, h);
-                }
-                float near_radius =
-                    view.znear * std::sqrt(1.0f + std::pow(std::tan(view.yfov * 0.5f), 2.0f) *
-                                                      (1.0f + float(w * w) / float(h * h)));
-                if ((*setup)->needs_shadow_update())
-                    shadows->update(reg, app_->jobs(), view.position, near_radius);
-                renderer.render(reg, view);
+                    return scene::make_view(pose.world(), params, w, h);
+                };
+                frame.run(reg, app_->jobs(), camera, path_lights);
                 if (options_.window) renderer.present(size.x, size.y);
                 glFinish();
                 rec.frame_ms = anim_ms_ + sw.elapsed_ms();
                 if (!measured) return;
-                const auto& st = shadows->timings();
-                bool sh = (*setup)->needs_shadow_update();
+                const auto& st = frame.shadows().timings();
+                const bool sh = frame.shadow_update();
                 rec.repeat = rep;
                 rec.index = i;
                 rec.time = t;
                 rec.cpu_ms["animation"] = anim_ms_;
-                rec.cpu_ms["skinning"] = skinning.stats().ms;
+                rec.cpu_ms["skinning"] = frame.skinning().stats().ms;
                 rec.cpu_ms["silhouettes"] = sh ? st.silhouette_ms : 0.0;
                 rec.cpu_ms["wedges"] = sh ? st.wedge_ms : 0.0;
                 rec.cpu_ms["shadow_wall"] = sh ? st.wall_ms : 0.0;
-                rec.cpu_ms["upload"] = renderer.stats().upload_ms + (*setup)->upload_ms();
+                rec.cpu_ms["upload"] = renderer.stats().upload_ms + frame.method_upload_ms();
                 rec.cpu_ms["submit"] = renderer.stats().submit_ms;
                 for (const auto& p : renderer.timer().latest())
                     rec.gpu_ms.emplace_back(p.name, p.ms);

@@ -1,4 +1,4 @@
-// penumbra-soak: the long-run check of issue 9. Renders an animated multi-light scene headless for
+// penumbra-soak: the long-run check. Renders an animated multi-light scene headless for
 // N fixed-step frames with wedge shadows, reloads every shader every K frames (the hot-reload
 // path, compiled from the files each time), and watches what a player leaving the game running
 // would suffer from: resident memory growth, GL errors, frame times that creep up. Prints a
@@ -14,10 +14,8 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/debug.hpp"
 #include "penumbra/gpu/gl.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
-#include "penumbra/scene/instantiate.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -89,7 +87,6 @@ int main(int argc, char** argv) {
         return 1;
     }
     animation::add_default_animators(reg);
-    animation::SkinningSystem skinning;
     render::RendererOptions ro;
     ro.width = ro.height = size;
     ro.shader_dirs = {content / "shaders"};
@@ -99,10 +96,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "penumbra-soak: %s\n", renderer.error().message.c_str());
         return 1;
     }
-    shadow::ShadowSystem shadows;
-    shadows.settings().li_mode = shadow::LiMode::PerLight;
-    shadow::WedgeLiPass pass(shadows);
-    (*renderer)->set_visibility_pass(&pass);
+    pipeline::FramePipeline pipe(**renderer);
+    pipe.li().mode = shadow::LiMode::PerLight;
+    if (auto s = pipe.set_method({.kind = shadow::MethodKind::Wedges}); !s) {
+        std::fprintf(stderr, "penumbra-soak: %s\n", s.error().message.c_str());
+        return 1;
+    }
 
     const uint64_t gl_errors_before = gpu::debug_error_count();
     std::vector<double> block_ms, block_medians, block_rss;
@@ -112,11 +111,8 @@ int main(int argc, char** argv) {
         Stopwatch sw;
         bool alive = (*app)->frame([&](const app::FrameInfo& info) {
             animation::animate(reg, float(info.frame_dt > 0.0 ? info.frame_dt : 1.0 / 60.0));
-            scene::update_world_transforms(reg);
-            skinning.update(reg, (*app)->jobs());
-            const auto view = flythrough::scene_camera(reg, *scene, size, size);
-            shadows.update(reg, (*app)->jobs(), view.position, view.znear * 2.0f);
-            (*renderer)->render(reg, view);
+            pipe.run(reg, (*app)->jobs(),
+                     [&] { return flythrough::scene_camera(reg, *scene, size, size); });
         });
         glFinish();
         if (!alive) break;

@@ -10,6 +10,7 @@
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
 
+#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
@@ -148,19 +149,6 @@ int Game::setup() {
             if (n && n->value == "terrain") terrain_geometry_ = e;
         });
 
-    // The logic and its state.
-    logic_loader_.start(opt_.logic_module); // hot-reloaded module, or the built-in logic
-    logic_ = &logic_loader_.api();
-    if (!logic_ || logic_->abi_version != PENUMBRA_GAME_LOGIC_ABI ||
-        logic_->state_size != sizeof(GameState))
-        return fail(Error::make(Errc::ModuleLoad, "game logic: ABI mismatch"));
-    state_.level = level_.level;
-    state_.level.light_count = uint32_t(std::clamp(opt_.lights, 1, int(light_nodes_.size())));
-    logic_->default_tuning(&state_.tuning);
-    g_host_context = {&shadows_, &level_.terrain, &shadows_active_};
-    host_ = {&g_host_context, host_visibility, host_ground};
-    logic_->reset(&state_, &host_);
-
     // Rendering.
     render::RendererOptions ro;
     ro.width = opt_.width;
@@ -174,18 +162,34 @@ int Game::setup() {
     auto renderer = render::Renderer::create(ro);
     if (!renderer) return fail(renderer.error());
     renderer_ = std::move(*renderer);
-    wedge_pass_ = std::make_unique<shadow::WedgeLiPass>(shadows_);
-    volume_pass_ = std::make_unique<shadow::VolumeLiPass>(shadows_);
-    debug_view_ = std::make_unique<shadow::ShadowDebugView>(shadows_);
+    frame_ = std::make_unique<pipeline::FramePipeline>(*renderer_);
+
+    // The logic and its state.
+    logic_loader_.start(opt_.logic_module); // hot-reloaded module, or the built-in logic
+    logic_ = &logic_loader_.api();
+    if (!logic_ || logic_->abi_version != PENUMBRA_GAME_LOGIC_ABI ||
+        logic_->state_size != sizeof(GameState))
+        return fail(Error::make(Errc::ModuleLoad, "game logic: ABI mismatch"));
+    state_.level = level_.level;
+    state_.level.light_count = uint32_t(std::clamp(opt_.lights, 1, int(light_nodes_.size())));
+    logic_->default_tuning(&state_.tuning);
+    g_host_context = {&frame_->shadows(), &level_.terrain, &shadows_active_};
+    host_ = {&g_host_context, host_visibility, host_ground};
+    logic_->reset(&state_, &host_);
 
     controls_.light_count = int(state_.level.light_count);
     controls_.max_lights = int(light_nodes_.size());
-    controls_.method = opt_.method == "hard"   ? debug_ui::ShadowMethod::Hard
-                       : opt_.method == "none" ? debug_ui::ShadowMethod::None
-                                               : debug_ui::ShadowMethod::Wedges;
+    if (auto m = shadow::parse_shadow_method(opt_.method); !m)
+        return fail(m.error());
+    else if (std::find(controls_.methods.begin(), controls_.methods.end(), m->name()) ==
+             controls_.methods.end())
+        return fail(Error::make(Errc::InvalidArgument, "--method {}: the game plays with {}",
+                                opt_.method, fmt::join(controls_.methods, ", ")));
+    controls_.method = opt_.method;
     if (terrain_geometry_.valid())
         reg.get<scene::WorldGeometry>(terrain_geometry_).casts_shadows = opt_.terrain_casts;
     apply_controls();
+    place_world();
     last_config_ = current_config();
 
     if (!opt_.headless) {
@@ -211,29 +215,23 @@ int Game::setup() {
 }
 
 ReplayConfig Game::current_config() const {
-    return {controls_.light_count, controls_.radius_scale, int(controls_.method),
-            controls_.falloff};
+    return {controls_.light_count, controls_.radius_scale, controls_.method, controls_.falloff};
 }
 
 void Game::apply_controls() {
-    auto& st = shadows_.settings();
-    st.falloff = controls_.falloff;
-    st.li_mode = controls_.li_mode == debug_ui::LiModeChoice::Mix ? shadow::LiMode::Mix
-                                                                  : shadow::LiMode::PerLight;
-    st.radius_scale = controls_.radius_scale;
-    shadows_active_ = controls_.method != debug_ui::ShadowMethod::None;
-    st.build_wedges = controls_.method == debug_ui::ShadowMethod::Wedges;
-    st.build_volumes = controls_.method == debug_ui::ShadowMethod::Hard;
-    renderer_->set_visibility_pass(controls_.method == debug_ui::ShadowMethod::Wedges
-                                       ? static_cast<render::VisibilityPass*>(wedge_pass_.get())
-                                   : controls_.method == debug_ui::ShadowMethod::Hard
-                                       ? volume_pass_.get()
-                                       : nullptr);
-    debug_view_->options().wedges = controls_.wedge_wireframe;
-    debug_view_->options().silhouettes = controls_.silhouettes;
-    renderer_->remove_overlay(debug_view_.get());
-    if (controls_.wedge_wireframe || controls_.silhouettes)
-        renderer_->add_overlay(debug_view_.get());
+    auto method = shadow::parse_shadow_method(controls_.method);
+    if (!method) { // a replay names a method this build does not know: keep the current one
+        log::warn("game", "{}", method.error().message);
+        method = frame_->method();
+    }
+    auto& li = frame_->li();
+    li.falloff = controls_.falloff;
+    li.mode = controls_.li_mode == debug_ui::LiModeChoice::Mix ? shadow::LiMode::Mix
+                                                               : shadow::LiMode::PerLight;
+    frame_->set_radius_scale(controls_.radius_scale);
+    shadows_active_ = method->kind != shadow::MethodKind::None;
+    if (auto s = frame_->set_method(*method); !s) log::warn("game", "{}", s.error().message);
+    frame_->set_debug_overlay(controls_.wedge_wireframe, controls_.silhouettes);
     state_.level.light_count =
         uint32_t(std::clamp(controls_.light_count, 0, int(light_nodes_.size())));
     auto& reg = app_->registry();
@@ -256,7 +254,7 @@ void Game::steps_system(double dt) {
             if (f.config) {
                 controls_.light_count = f.config->light_count;
                 controls_.radius_scale = f.config->radius_scale;
-                controls_.method = debug_ui::ShadowMethod(f.config->method);
+                controls_.method = f.config->method;
                 controls_.falloff = f.config->falloff;
                 apply_controls();
             }
@@ -272,17 +270,20 @@ void Game::steps_system(double dt) {
         animation::animate(reg, float(anim_dt));
         return;
     }
-    const platform::Input& input = app_->context().input();
-    if (collected_frame_ != frame) {
-        input_.collect_frame(input, ui_ && ui_->wants_mouse(), ui_ && ui_->wants_keyboard());
-        collected_frame_ = frame;
-    }
-    GameInput in = input_.next_step(input, dt);
+    collect_input();
+    GameInput in = input_.next_step(app_->context().input(), dt);
     if (recorder_) recorder_->step(frame, in);
     bool playing = state_.phase == kGamePlaying;
     run_logic_step(in, dt);
     place_world();
     animation::animate(reg, playing ? float(dt) : 0.0f);
+}
+
+void Game::collect_input() {
+    if (collected_frame_ == app_->last_frame().index) return;
+    input_.collect_frame(app_->context().input(), ui_ && ui_->wants_mouse(),
+                         ui_ && ui_->wants_keyboard());
+    collected_frame_ = app_->last_frame().index;
 }
 
 void Game::place_world() {
@@ -360,12 +361,7 @@ int Game::loop() {
         }
         logic_ = &logic_loader_.api();
         bool alive = app_->frame([&](const app::FrameInfo&) {
-            auto& reg = app_->registry();
-            if (!replay_ && collected_frame_ != app_->last_frame().index) {
-                input_.collect_frame(app_->context().input(), ui_ && ui_->wants_mouse(),
-                                     ui_ && ui_->wants_keyboard());
-                collected_frame_ = app_->last_frame().index;
-            }
+            if (!replay_) collect_input(); // a frame without a step still reads the devices
             handle_keys();
             if (!replay_) {
                 ReplayConfig c = current_config();
@@ -374,23 +370,13 @@ int Game::loop() {
                     if (recorder_) recorder_->config(app_->last_frame().index, c);
                 }
             }
-            if (renderer_->options().hot_reload) renderer_->shaders().poll();
-            place_world();
-            scene::update_world_transforms(reg);
-            skinning_.update(reg, app_->jobs());
-
             glm::ivec2 win = app_->context().framebuffer_size();
             int ww = opt_.headless ? opt_.width : std::max(1, win.x);
             int wh = opt_.headless ? opt_.height : std::max(1, win.y);
             float scale = opt_.headless ? 1.0f : render_scale_;
             int rw = std::max(16, int(std::lround(ww * scale)));
             int rh = std::max(16, int(std::lround(wh * scale)));
-            scene::CameraView view = camera(rw, rh);
-            float near_radius =
-                view.znear * std::sqrt(1.0f + std::pow(std::tan(view.yfov * 0.5f), 2.0f) *
-                                                  (1.0f + float(rw * rw) / float(rh * rh)));
-            if (shadows_active_) shadows_.update(reg, app_->jobs(), view.position, near_radius);
-            renderer_->render(reg, view);
+            frame_->run(app_->registry(), app_->jobs(), [&] { return camera(rw, rh); });
             if (!opt_.headless) {
                 renderer_->present(ww, wh);
                 glViewport(0, 0, ww, wh);
@@ -451,11 +437,11 @@ int Game::finish() {
                     (unsigned long long)app_->last_frame().index, renderer_->width(),
                     renderer_->height(), median, app_->context().renderer_string().c_str());
     if (!opt_.quiet) {
-        const auto& t = shadows_.timings();
+        const auto& t = frame_->shadows().timings();
         std::printf(
             "  cpu: shadow update %.2f ms (silhouettes %.2f, wedges %.2f summed over jobs), "
             "skinning %.2f ms; %u wedges, %u silhouette edges\n",
-            t.wall_ms, t.silhouette_ms, t.wedge_ms, skinning_.stats().ms, t.wedges,
+            t.wall_ms, t.silhouette_ms, t.wedge_ms, frame_->skinning().stats().ms, t.wedges,
             t.silhouette_edges);
         for (const auto& pt : renderer_->timer().latest())
             std::printf("  gpu: %-12s %8.2f ms (median of %d, %s)\n", pt.name.c_str(), pt.median_ms,

@@ -1,8 +1,8 @@
 // The sample game's host: owns the App (window or headless context, registry, schedulers), the
 // level and character instances, the renderer and shadow passes, the debug UI and the GameState,
 // and calls the logic (GameLogicApi) once per fixed step with the input of that step (devices or
-// a replay). Frame order: input → logic steps (fixed, App) → animation → transforms → skinning →
-// shadows → render → HUD/overlay → present.
+// a replay). Frame order: input → logic steps and animation (fixed, App) → the frame pipeline
+// (transforms → skinning → shadows → render) → HUD/overlay → present.
 #pragma once
 
 #include "options.hpp"
@@ -16,11 +16,8 @@
 #include "penumbra/game/level.hpp"
 #include "penumbra/game/logic.hpp"
 #include "penumbra/game/replay.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
-#include "penumbra/shadow/debug_view.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
-#include "penumbra/shadow/volume_pass.hpp"
-#include "penumbra/shadow/wedge_pass.hpp"
 
 #include <memory>
 #include <optional>
@@ -42,7 +39,8 @@ private:
 
     void steps_system(double dt); // one App fixed step (live: one logic step)
     void run_logic_step(const GameInput& in, double dt);
-    void apply_controls(); // ShadowControls → shadow system, renderer, level
+    void apply_controls(); // ShadowControls → the frame pipeline, level
+    void collect_input();  // the devices' input of this frame, once
     void place_world();    // GameState → character root, light nodes, animator
     scene::CameraView camera(int w, int h) const;
     void draw_ui(int w, int h);
@@ -54,7 +52,7 @@ private:
 
     Options opt_;
     std::unique_ptr<app::App> app_;
-    LogicLoader logic_loader_;            // hot reload of logic/ (issue 8)
+    LogicLoader logic_loader_;            // hot reload of logic/
     const GameLogicApi* logic_ = nullptr; // logic_loader_.api(), refreshed every frame
     GameState state_{};
     GameHost host_{};
@@ -66,11 +64,7 @@ private:
     int clip_idle_ = -1, clip_walk_ = -1, clip_run_ = -1;
 
     std::unique_ptr<render::Renderer> renderer_;
-    shadow::ShadowSystem shadows_;
-    std::unique_ptr<shadow::WedgeLiPass> wedge_pass_;
-    std::unique_ptr<shadow::VolumeLiPass> volume_pass_;
-    std::unique_ptr<shadow::ShadowDebugView> debug_view_;
-    animation::SkinningSystem skinning_;
+    std::unique_ptr<pipeline::FramePipeline> frame_;
     std::unique_ptr<debug_ui::DebugUi> ui_;
     debug_ui::FrameHistory frames_;
     debug_ui::ShadowControls controls_;

@@ -155,13 +155,13 @@ void Game::overlay() {
             renderer_->shaders().reload_all();
     debug_ui::frame_stats_panel(frames_);
     if (ImGui::CollapsingHeader("passes", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const auto& t = shadows_.timings();
+        const auto& t = frame_->shadows().timings();
         std::vector<debug_ui::CpuTime> cpu = {
-            {"skinning", skinning_.stats().ms},
+            {"skinning", frame_->skinning().stats().ms},
             {"silhouettes (sum of jobs)", t.silhouette_ms},
             {"wedges (sum of jobs)", t.wedge_ms},
             {"shadow update (wall)", t.wall_ms},
-            {"upload", renderer_->stats().upload_ms + wedge_pass_->upload_ms()},
+            {"upload", renderer_->stats().upload_ms + frame_->method_upload_ms()},
         };
         auto gpu = renderer_->timer().latest();
         debug_ui::pass_times_panel(cpu, gpu);

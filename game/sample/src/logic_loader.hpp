@@ -1,5 +1,5 @@
 // Where penumbra-game gets its rules (GameLogicApi, logic/logic.hpp): the hot-reloadable MODULE
-// build of logic/ (game_logic.so, issue 8) through penumbra::module::HotTable, or the statically
+// build of logic/ (game_logic.so) through penumbra::module::HotTable, or the statically
 // linked table when the module is missing, fails its checks, or hot reload is off. Rebuilding
 // the module while the game runs swaps the code at the next frame; GameState is the host's and is
 // kept as it is. A rebuild that does not load, or that crashes in its first frames, is logged and

@@ -89,13 +89,13 @@ bool shader_errors_panel(std::span<const std::string> errors, bool watching) {
 
 bool shadow_controls_panel(ShadowControls& c) {
     bool changed = false;
-    int method = int(c.method);
-    changed |= ImGui::RadioButton("wedges", &method, int(ShadowMethod::Wedges));
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("hard", &method, int(ShadowMethod::Hard));
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("none", &method, int(ShadowMethod::None));
-    c.method = ShadowMethod(method);
+    for (size_t i = 0; i < c.methods.size(); ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::RadioButton(c.methods[i].c_str(), c.method == c.methods[i])) {
+            changed |= c.method != c.methods[i];
+            c.method = c.methods[i];
+        }
+    }
     int mode = int(c.li_mode);
     changed |= ImGui::RadioButton("LI per light", &mode, int(LiModeChoice::PerLight));
     ImGui::SameLine();

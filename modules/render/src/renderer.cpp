@@ -2,6 +2,7 @@
 // and the LI array the shadow pass writes into.
 #include "penumbra/render/renderer.hpp"
 
+#include "penumbra/core/check.hpp"
 #include "penumbra/core/clock.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
@@ -91,6 +92,11 @@ void Renderer::draw_meshes(const gpu::Program& program, bool with_materials) {
 }
 
 void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera) {
+    render(reg, camera, scene::frame_lights(reg));
+}
+
+void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
+                      std::span<const scene::FrameLight> lights) {
     resize(camera.width, camera.height);
     Stopwatch upload_clock;
     stats_.upload = scene_.sync(reg);
@@ -98,18 +104,8 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera) {
     stats_.triangles = scene_.triangle_count();
     Stopwatch submit_clock;
 
-    // Lights in file order, at most kMaxLights.
-    lights_.clear();
-    for (ecs::Entity e : scene::lights_in_order(reg)) {
-        const auto& l = reg.get<scene::SphereLight>(e);
-        if (!l.enabled) continue;
-        if (lights_.size() == limits::kMaxLights) {
-            log::warn("render", "more than {} lights: the rest are ignored", limits::kMaxLights);
-            break;
-        }
-        glm::vec3 p(reg.get<scene::WorldTransform>(e).value[3]);
-        lights_.push_back({p, l.radius, l.color * l.intensity, l.range});
-    }
+    PENUMBRA_CHECK(lights.size() <= limits::kMaxLights, "at most kMaxLights lights");
+    lights_.assign(lights.begin(), lights.end());
 
     VisibilityMode vis = visibility_ ? visibility_->mode() : VisibilityMode::None;
     FrameUniforms u{};

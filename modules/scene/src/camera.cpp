@@ -73,4 +73,10 @@ CameraView frame_bounds(const Aabb& bounds, const CameraParams& params, int widt
     return look_at(b.center() + dir * dist, b.center(), p, width, height);
 }
 
+float near_radius(const CameraView& view) {
+    const float t = std::tan(view.yfov * 0.5f);
+    const int w = view.width, h = std::max(1, view.height);
+    return view.znear * std::sqrt(1.0f + t * t * (1.0f + float(w * w) / float(h * h)));
+}
+
 } // namespace penumbra::scene

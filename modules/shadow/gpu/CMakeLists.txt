@@ -1,5 +1,5 @@
-# The shadow module's ECS driver and GPU LI pass (GL lives here, never in the CPU half).
+# The shadow module's OpenGL passes (GL lives here, never in the CPU half or the ECS adapter).
 penumbra_library(shadow_gpu
-  SOURCES src/shadow_system.cpp src/wedge_pass.cpp src/volume_pass.cpp src/debug_view.cpp
-          src/hh_pass.cpp src/pcss_pass.cpp src/shadow_method.cpp
-  DEPS penumbra::shadow penumbra::render penumbra::scene penumbra::ecs penumbra::gpu)
+  SOURCES src/wedge_pass.cpp src/volume_pass.cpp src/debug_view.cpp src/hh_pass.cpp
+          src/pcss_pass.cpp
+  DEPS penumbra::shadow penumbra::render penumbra::gpu)

@@ -107,17 +107,9 @@ void weld_epsilon(std::span<const glm::vec3> positions, float epsilon, std::vect
     }
 }
 
-struct DirectedEdge {
-    uint64_t key; // (min welded id << 32) | max welded id
-    uint32_t triangle;
-    bool forward; // traverses min -> max
-};
-
-} // namespace
-
-Result<MeshAdjacency> build_adjacency(std::span<const glm::vec3> positions,
-                                      std::span<const uint32_t> indices,
-                                      const AdjacencyOptions& options) {
+// Input errors, named (the checks build_adjacency documents).
+Status check_input(std::span<const glm::vec3> positions, std::span<const uint32_t> indices,
+                   const AdjacencyOptions& options) {
     if (indices.size() % 3 != 0)
         return Error::make(Errc::InvalidData,
                            "shadow adjacency: {} indices is not a whole number of triangles",
@@ -140,6 +132,106 @@ Result<MeshAdjacency> build_adjacency(std::span<const glm::vec3> positions,
     if (!(options.weld_epsilon >= 0.0f))
         return Error::make(Errc::InvalidArgument, "shadow adjacency: weld_epsilon {} < 0",
                            options.weld_epsilon);
+    return {};
+}
+
+// The triangles of the topology (representatives' indices) and their welded corners; those with
+// two welded corners equal are dropped.
+void collect_triangles(std::span<const glm::vec3> positions, std::span<const uint32_t> indices,
+                       MeshAdjacency& adj, std::vector<uint32_t>& welded_corners) {
+    AdjacencyStats& st = adj.stats;
+    const size_t input_triangles = indices.size() / 3;
+    adj.triangles.reserve(indices.size());
+    welded_corners.reserve(indices.size());
+    for (size_t t = 0; t < input_triangles; ++t) {
+        const uint32_t w[3] = {adj.weld[indices[3 * t]], adj.weld[indices[3 * t + 1]],
+                               adj.weld[indices[3 * t + 2]]};
+        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) {
+            ++st.collapsed_triangles;
+            ++st.degenerate_triangles;
+            continue;
+        }
+        glm::dvec3 p[3];
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = adj.representative[w[k]];
+            adj.triangles.push_back(v);
+            welded_corners.push_back(w[k]);
+            p[k] = glm::dvec3(positions[v]);
+        }
+        const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+        if (n == glm::dvec3(0.0)) ++st.degenerate_triangles;
+        adj.source_triangle.push_back(uint32_t(t));
+    }
+    adj.triangle_count = uint32_t(adj.source_triangle.size());
+    st.triangles = adj.triangle_count;
+}
+
+struct DirectedEdge {
+    uint64_t key; // (min welded id << 32) | max welded id
+    uint32_t triangle;
+    bool forward; // traverses min -> max
+};
+
+// Every triangle's directed edges, sorted so that the uses of one undirected edge are adjacent.
+std::vector<DirectedEdge> directed_edges(const MeshAdjacency& adj,
+                                         const std::vector<uint32_t>& welded_corners) {
+    std::vector<DirectedEdge> directed;
+    directed.reserve(welded_corners.size());
+    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = welded_corners[3 * t + k];
+            const uint32_t b = welded_corners[3 * t + (k + 1) % 3];
+            const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+            directed.push_back({(uint64_t(lo) << 32) | hi, t, a == lo});
+        }
+    }
+    std::sort(directed.begin(), directed.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
+        return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+    });
+    return directed;
+}
+
+// One undirected edge from its uses directed[first, end): into the flat arrays when open or
+// manifold, else a general edge.
+void add_edge(const std::vector<DirectedEdge>& directed, size_t first, size_t end,
+              MeshAdjacency& adj) {
+    AdjacencyStats& st = adj.stats;
+    const size_t uses = end - first;
+    const uint32_t lo = uint32_t(directed[first].key >> 32);
+    const uint32_t hi = uint32_t(directed[first].key & 0xFFFFFFFFu);
+    ++st.edges;
+    if (uses == 1) {
+        ++st.open_edges;
+        const DirectedEdge& e = directed[first];
+        adj.edge_v0.push_back(e.forward ? lo : hi);
+        adj.edge_v1.push_back(e.forward ? hi : lo);
+        adj.edge_tri_fwd.push_back(e.triangle);
+        adj.edge_tri_back.push_back(adj.triangle_count); // the sentinel: never lit
+    } else if (uses == 2 && directed[first].forward != directed[first + 1].forward) {
+        const DirectedEdge& f = directed[first].forward ? directed[first] : directed[first + 1];
+        const DirectedEdge& b = directed[first].forward ? directed[first + 1] : directed[first];
+        adj.edge_v0.push_back(lo);
+        adj.edge_v1.push_back(hi);
+        adj.edge_tri_fwd.push_back(f.triangle);
+        adj.edge_tri_back.push_back(b.triangle);
+    } else {
+        if (uses > 2)
+            ++st.non_manifold_edges;
+        else
+            ++st.inconsistent_edges;
+        const GeneralEdge g{lo, hi, uint32_t(adj.general_incidence.size()), uint32_t(uses)};
+        for (size_t k = first; k < end; ++k)
+            adj.general_incidence.push_back({directed[k].triangle, directed[k].forward});
+        adj.general_edges.push_back(g);
+    }
+}
+
+} // namespace
+
+Result<MeshAdjacency> build_adjacency(std::span<const glm::vec3> positions,
+                                      std::span<const uint32_t> indices,
+                                      const AdjacencyOptions& options) {
+    if (Status input = check_input(positions, indices, options); !input) return input.error();
 
     MeshAdjacency adj;
     adj.vertex_count = uint32_t(positions.size());
@@ -149,87 +241,18 @@ Result<MeshAdjacency> build_adjacency(std::span<const glm::vec3> positions,
     else
         weld_exact(positions, adj.weld, adj.representative);
     adj.welded_count = uint32_t(adj.representative.size());
+    adj.stats.input_vertices = adj.vertex_count;
+    adj.stats.welded_vertices = adj.welded_count;
 
-    AdjacencyStats& st = adj.stats;
-    st.input_vertices = adj.vertex_count;
-    st.welded_vertices = adj.welded_count;
-
-    // Triangles of the topology, with their welded corners.
     std::vector<uint32_t> welded_corners;
-    const size_t input_triangles = indices.size() / 3;
-    adj.triangles.reserve(indices.size());
-    welded_corners.reserve(indices.size());
-    for (size_t t = 0; t < input_triangles; ++t) {
-        uint32_t w[3] = {adj.weld[indices[3 * t]], adj.weld[indices[3 * t + 1]],
-                         adj.weld[indices[3 * t + 2]]};
-        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) {
-            ++st.collapsed_triangles;
-            ++st.degenerate_triangles;
-            continue;
-        }
-        glm::dvec3 p[3];
-        for (int k = 0; k < 3; ++k) {
-            uint32_t v = adj.representative[w[k]];
-            adj.triangles.push_back(v);
-            welded_corners.push_back(w[k]);
-            p[k] = glm::dvec3(positions[v]);
-        }
-        glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-        if (n == glm::dvec3(0.0)) ++st.degenerate_triangles;
-        adj.source_triangle.push_back(uint32_t(t));
-    }
-    adj.triangle_count = uint32_t(adj.source_triangle.size());
-    st.triangles = adj.triangle_count;
-
-    // Directed edges, sorted so that the uses of one undirected edge are adjacent.
-    std::vector<DirectedEdge> directed;
-    directed.reserve(welded_corners.size());
-    for (uint32_t t = 0; t < adj.triangle_count; ++t) {
-        for (int k = 0; k < 3; ++k) {
-            uint32_t a = welded_corners[3 * t + k];
-            uint32_t b = welded_corners[3 * t + (k + 1) % 3];
-            uint32_t lo = std::min(a, b), hi = std::max(a, b);
-            directed.push_back({(uint64_t(lo) << 32) | hi, t, a == lo});
-        }
-    }
-    std::sort(directed.begin(), directed.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
-        return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
-    });
-
-    const uint32_t sentinel = adj.triangle_count;
-    for (size_t i = 0; i < directed.size();) {
-        size_t j = i;
-        while (j < directed.size() && directed[j].key == directed[i].key)
-            ++j;
-        const size_t uses = j - i;
-        const uint32_t lo = uint32_t(directed[i].key >> 32);
-        const uint32_t hi = uint32_t(directed[i].key & 0xFFFFFFFFu);
-        ++st.edges;
-        if (uses == 1) {
-            ++st.open_edges;
-            const DirectedEdge& e = directed[i];
-            adj.edge_v0.push_back(e.forward ? lo : hi);
-            adj.edge_v1.push_back(e.forward ? hi : lo);
-            adj.edge_tri_fwd.push_back(e.triangle);
-            adj.edge_tri_back.push_back(sentinel);
-        } else if (uses == 2 && directed[i].forward != directed[i + 1].forward) {
-            const DirectedEdge& f = directed[i].forward ? directed[i] : directed[i + 1];
-            const DirectedEdge& b = directed[i].forward ? directed[i + 1] : directed[i];
-            adj.edge_v0.push_back(lo);
-            adj.edge_v1.push_back(hi);
-            adj.edge_tri_fwd.push_back(f.triangle);
-            adj.edge_tri_back.push_back(b.triangle);
-        } else {
-            if (uses > 2)
-                ++st.non_manifold_edges;
-            else
-                ++st.inconsistent_edges;
-            GeneralEdge g{lo, hi, uint32_t(adj.general_incidence.size()), uint32_t(uses)};
-            for (size_t k = i; k < j; ++k)
-                adj.general_incidence.push_back({directed[k].triangle, directed[k].forward});
-            adj.general_edges.push_back(g);
-        }
-        i = j;
+    collect_triangles(positions, indices, adj, welded_corners);
+    const std::vector<DirectedEdge> directed = directed_edges(adj, welded_corners);
+    for (size_t first = 0; first < directed.size();) {
+        size_t end = first;
+        while (end < directed.size() && directed[end].key == directed[first].key)
+            ++end;
+        add_edge(directed, first, end, adj);
+        first = end;
     }
     return adj;
 }

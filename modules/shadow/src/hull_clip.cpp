@@ -3,7 +3,7 @@
 // (under the ground, over the sky, towards the vanishing point) only ever fails the depth test
 // or lands on empty pixels. The cut hull is still convex and closed, so a pixel's ray still meets
 // exactly one front face before any receiver point inside the wedge.
-#include "penumbra/shadow/wedge.hpp"
+#include "penumbra/shadow/hull.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -141,37 +141,51 @@ bool to_triangles(const PolyHull& p, WedgeHull& h) {
     return true;
 }
 
-// Sutherland-Hodgman on every face polygon in homogeneous coordinates, then the cap polygon from
-// the cut edges. False (and p unchanged) when nothing is outside, when a vertex at infinity is
-// not strictly outside (the cut hull would be unbounded), or when the result would not fit.
-bool clip_polygons(PolyHull& p, glm::vec4 plane) {
-    const glm::vec3 n(plane);
-    std::array<float, PolyHull::kMaxVertices> dist;
-    bool any_outside = false;
-    for (uint32_t i = 0; i < p.vertex_count; ++i) {
-        if (!p.alive[i]) continue;
-        const glm::vec4& v = p.vertices[i];
-        dist[i] = glm::dot(n, glm::vec3(v)) + plane.w * v.w;
-        if (!std::isfinite(dist[i])) return false;
-        if (v.w == 0.0f && !(dist[i] > 0.0f)) return false;
-        any_outside |= dist[i] > 0.0f;
-    }
-    if (!any_outside) return false;
-
-    // New vertices go after p's (committed only on success); new faces into a local list.
-    uint32_t vertex_count = p.vertex_count;
+// One cut of a PolyHull in progress. New vertices go after the hull's (it is unchanged until
+// commit), new faces into a local list, and each cut face adds one edge of the cap polygon.
+struct PolygonCut {
+    PolyHull& p;
+    std::array<float, PolyHull::kMaxVertices> dist; // signed distances of the live vertices
+    uint32_t vertex_count;
     std::array<PolyHull::Face, PolyHull::kMaxFaces> faces;
     uint32_t face_count = 0;
-    struct Cut {
+    struct EdgeVertex {
         uint8_t inside, outside, vertex;
     };
-    std::array<Cut, PolyHull::kMaxVertices> cuts;
-    uint32_t cut_count = 0;
+    std::array<EdgeVertex, PolyHull::kMaxVertices> edge_vertices;
+    uint32_t edge_vertex_count = 0;
     bool overflow = false;
-    auto cut_vertex = [&](uint8_t i, uint8_t o) -> uint8_t {
-        for (uint32_t k = 0; k < cut_count; ++k)
-            if (cuts[k].inside == i && cuts[k].outside == o) return cuts[k].vertex;
-        if (vertex_count == PolyHull::kMaxVertices || cut_count == cuts.size()) {
+    std::array<uint8_t, PolyHull::kMaxVertices> cap_next; // cap edge from a new vertex, or 0xff
+    uint32_t cap_edges = 0;
+
+    explicit PolygonCut(PolyHull& hull) : p(hull), vertex_count(hull.vertex_count) {
+        cap_next.fill(0xff);
+    }
+
+    // The live vertices' distances from the plane. False when the cut does not apply: nothing is
+    // outside, a distance is not finite, or a vertex at infinity is not strictly outside (the cut
+    // hull would be unbounded).
+    bool measure(glm::vec4 plane) {
+        const glm::vec3 n(plane);
+        bool any_outside = false;
+        for (uint32_t i = 0; i < p.vertex_count; ++i) {
+            if (!p.alive[i]) continue;
+            const glm::vec4& v = p.vertices[i];
+            dist[i] = glm::dot(n, glm::vec3(v)) + plane.w * v.w;
+            if (!std::isfinite(dist[i])) return false;
+            if (v.w == 0.0f && !(dist[i] > 0.0f)) return false;
+            any_outside |= dist[i] > 0.0f;
+        }
+        return any_outside;
+    }
+
+    // The vertex where the plane cuts the edge from inside vertex i to outside vertex o, made
+    // once per edge (both faces of the edge use it).
+    uint8_t edge_vertex(uint8_t i, uint8_t o) {
+        for (uint32_t k = 0; k < edge_vertex_count; ++k)
+            if (edge_vertices[k].inside == i && edge_vertices[k].outside == o)
+                return edge_vertices[k].vertex;
+        if (vertex_count == PolyHull::kMaxVertices || edge_vertex_count == edge_vertices.size()) {
             overflow = true;
             return 0;
         }
@@ -182,16 +196,15 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
                                         : a + (dist[i] / (dist[i] - dist[o])) * (glm::vec3(b) - a);
         const uint8_t v = uint8_t(vertex_count);
         p.vertices[vertex_count++] = glm::vec4(x, 1.0f); // beyond p.vertex_count: p unchanged
-        cuts[cut_count++] = {i, o, v};
+        edge_vertices[edge_vertex_count++] = {i, o, v};
         return v;
-    };
-    // Each cut face contributes the cap edge enter -> leave (the reverse of its own new edge
-    // leave -> enter), so the cap winds counter-clockwise seen from outside like the rest.
-    std::array<uint8_t, PolyHull::kMaxVertices> cap_next;
-    cap_next.fill(0xff);
-    uint32_t cap_edges = 0;
-    for (uint32_t f = 0; f < p.face_count; ++f) {
-        const PolyHull::Face& in = p.faces[f];
+    }
+
+    // Sutherland-Hodgman on one face polygon in homogeneous coordinates. The face contributes
+    // the cap edge enter -> leave (the reverse of its own new edge leave -> enter), so the cap
+    // winds counter-clockwise seen from outside like the rest. False when the result would not
+    // fit or the cap would not be a simple loop.
+    bool clip_face(const PolyHull::Face& in) {
         PolyHull::Face& poly = faces[face_count];
         poly.count = 0;
         poly.face = in.face;
@@ -201,8 +214,8 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
             const bool in_i = dist[i] <= 0.0f, in_j = dist[j] <= 0.0f;
             if (poly.count + 2 > PolyHull::kMaxFaceVertices) return false;
             if (in_i) poly.v[poly.count++] = i;
-            if (in_i && !in_j) poly.v[poly.count++] = leave = cut_vertex(i, j);
-            if (!in_i && in_j) poly.v[poly.count++] = enter = cut_vertex(j, i);
+            if (in_i && !in_j) poly.v[poly.count++] = leave = edge_vertex(i, j);
+            if (!in_i && in_j) poly.v[poly.count++] = enter = edge_vertex(j, i);
         }
         if (overflow) return false;
         if (poly.count >= 3) {
@@ -210,36 +223,56 @@ bool clip_polygons(PolyHull& p, glm::vec4 plane) {
             ++face_count;
         }
         if (enter != 0xff && leave != 0xff) {
-            if (cap_next[enter] != 0xff) return false; // not a simple loop: leave the hull
+            if (cap_next[enter] != 0xff) return false;
             cap_next[enter] = leave;
             ++cap_edges;
         }
+        return true;
     }
-    if (cap_edges < 3 || cap_edges > PolyHull::kMaxFaceVertices) return false;
-    // The cap's vertices are all new ones.
-    uint8_t start = 0xff;
-    for (uint32_t v = p.vertex_count; v < vertex_count && start == 0xff; ++v)
-        if (cap_next[v] != 0xff) start = uint8_t(v);
-    PolyHull::Face& cap = faces[face_count];
-    cap.count = 0;
-    cap.face = WedgeFace::Far;
-    // Walk the loop; it must close after exactly cap_edges steps (<= kMaxFaceVertices, above).
-    uint8_t v = start;
-    do {
-        if (v == 0xff || cap.count == cap_edges) return false;
-        cap.v[cap.count++] = v;
-        v = cap_next[v];
-    } while (v != start);
-    if (cap.count != cap_edges) return false;
-    ++face_count;
-    // Commit: the vertices outside die, the new ones live, the faces are replaced.
-    for (uint32_t i = 0; i < p.vertex_count; ++i)
-        p.alive[i] = p.alive[i] && dist[i] <= 0.0f;
-    for (uint32_t i = p.vertex_count; i < vertex_count; ++i)
-        p.alive[i] = true;
-    p.vertex_count = vertex_count;
-    std::copy_n(faces.begin(), face_count, p.faces.begin());
-    p.face_count = face_count;
+
+    // The cap polygon (WedgeFace::Far) from the cut edges: one loop through new vertices only.
+    bool close_cap() {
+        if (cap_edges < 3 || cap_edges > PolyHull::kMaxFaceVertices) return false;
+        uint8_t start = 0xff;
+        for (uint32_t v = p.vertex_count; v < vertex_count && start == 0xff; ++v)
+            if (cap_next[v] != 0xff) start = uint8_t(v);
+        PolyHull::Face& cap = faces[face_count];
+        cap.count = 0;
+        cap.face = WedgeFace::Far;
+        // Walk the loop; it must close after exactly cap_edges steps (<= kMaxFaceVertices).
+        uint8_t v = start;
+        do {
+            if (v == 0xff || cap.count == cap_edges) return false;
+            cap.v[cap.count++] = v;
+            v = cap_next[v];
+        } while (v != start);
+        if (cap.count != cap_edges) return false;
+        ++face_count;
+        return true;
+    }
+
+    // The vertices outside die, the new ones live, the faces are replaced.
+    void commit() {
+        for (uint32_t i = 0; i < p.vertex_count; ++i)
+            p.alive[i] = p.alive[i] && dist[i] <= 0.0f;
+        for (uint32_t i = p.vertex_count; i < vertex_count; ++i)
+            p.alive[i] = true;
+        p.vertex_count = vertex_count;
+        std::copy_n(faces.begin(), face_count, p.faces.begin());
+        p.face_count = face_count;
+    }
+};
+
+// Cuts every face polygon at the plane and closes the hull with the cap. False (and p
+// unchanged) when nothing is outside, when a vertex at infinity is not strictly outside, or when
+// the result would not fit.
+bool clip_polygons(PolyHull& p, glm::vec4 plane) {
+    PolygonCut cut(p);
+    if (!cut.measure(plane)) return false;
+    for (uint32_t f = 0; f < p.face_count; ++f)
+        if (!cut.clip_face(p.faces[f])) return false;
+    if (!cut.close_cap()) return false;
+    cut.commit();
     return true;
 }
 
@@ -251,9 +284,10 @@ bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi) {
     if (!clip_plane(hull, lo, hi, m, cut)) return false;
     PolyHull p;
     if (!to_polygons(hull, p) || !clip_polygons(p, cut)) return false;
-    // Now finite: the box's own faces cut what lies beyond it (under the ground, past its edges).
-    // Most of them cut nothing; the hull's bounds say so without a pass over its faces (a
-    // vertex is outside exactly when it is beyond the bound, the test clip_polygons makes).
+    // Finite after that cut: the box's own faces cut what lies beyond it (under the ground, past
+    // its edges). Most of them cut nothing; the hull's bounds say so without a pass over its
+    // faces (a vertex is outside exactly when it is beyond the bound, the test clip_polygons
+    // makes).
     auto bounds = [&p](glm::vec3& bmin, glm::vec3& bmax) {
         bmin = glm::vec3(INFINITY), bmax = glm::vec3(-INFINITY);
         for (uint32_t i = 0; i < p.vertex_count; ++i)

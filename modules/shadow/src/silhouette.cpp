@@ -133,13 +133,8 @@ struct LightFrame {
     float angle(glm::vec3 d) const { return std::atan2(glm::dot(d, y), glm::dot(d, x)); }
 };
 
-} // namespace
-
-void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions, glm::vec3 light,
-                 std::span<const SilhouetteEdge> edges, LoopScratch& s, SilhouetteLoops& loops) {
-    PENUMBRA_CHECK(positions.size() == adj.vertex_count,
-                   "positions do not match the adjacency's vertex count");
-    loops.clear();
+// Per vertex, the lists of arriving and leaving edges (prepended, so in decreasing edge index).
+void link_edges(const MeshAdjacency& adj, std::span<const SilhouetteEdge> edges, LoopScratch& s) {
     const size_t n = edges.size();
     if (s.out_head.size() != adj.welded_count) {
         s.out_head.assign(adj.welded_count, -1);
@@ -147,10 +142,6 @@ void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
     }
     s.next_out.resize(n);
     s.next_in.resize(n);
-    s.successor.resize(n);
-    s.visited.assign(n, 0);
-    s.branch.clear();
-
     for (size_t i = 0; i < n; ++i) {
         const SilhouetteEdge& e = edges[i];
         PENUMBRA_DCHECK(e.v0 < adj.welded_count && e.v1 < adj.welded_count, "edge vertex");
@@ -159,11 +150,16 @@ void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
         s.next_in[i] = s.in_head[e.v1];
         s.in_head[e.v1] = int32_t(i);
     }
+}
 
-    // Unambiguous successors; vertices with several leaving edges are matched below.
-    for (size_t i = 0; i < n; ++i) {
-        uint32_t v = edges[i].v1;
-        int32_t h = s.out_head[v];
+// Successors where one edge leaves the end vertex; the vertices where several leave go to
+// s.branch, once each, for match_branch.
+void unambiguous_successors(std::span<const SilhouetteEdge> edges, LoopScratch& s) {
+    s.successor.resize(edges.size());
+    s.branch.clear();
+    for (size_t i = 0; i < edges.size(); ++i) {
+        const uint32_t v = edges[i].v1;
+        const int32_t h = s.out_head[v];
         PENUMBRA_CHECK(h >= 0, "silhouette chain is not closed (a 1-chain boundary always is)");
         if (s.next_out[h] < 0) {
             s.successor[i] = h;
@@ -172,56 +168,66 @@ void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
             if (s.in_head[v] == int32_t(i)) s.branch.push_back(v); // once per vertex
         }
     }
+}
 
-    constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
-    for (uint32_t v : s.branch) {
-        ++loops.branch_vertices;
-        const glm::vec3 pv = positions[adj.position_index(v)];
-        glm::vec3 w = pv - light;
-        float wl = glm::length(w);
-        LightFrame frame(wl > 0.0f ? w / wl : glm::vec3(0, 0, 1));
-        s.arrivals.clear();
-        s.departures.clear();
-        s.arrival_angle.clear();
-        s.departure_angle.clear();
-        for (int32_t i = s.in_head[v]; i >= 0; i = s.next_in[i]) {
-            s.arrivals.push_back(i);
-            s.arrival_angle.push_back(frame.angle(positions[adj.position_index(edges[i].v0)] - pv));
-        }
-        for (int32_t i = s.out_head[v]; i >= 0; i = s.next_out[i]) {
-            s.departures.push_back(i);
-            s.departure_angle.push_back(
-                frame.angle(positions[adj.position_index(edges[i].v1)] - pv));
-        }
-        PENUMBRA_CHECK(s.arrivals.size() == s.departures.size(), "unbalanced silhouette vertex");
-        // Lists were built by prepending; match in increasing edge index for determinism.
-        std::reverse(s.arrivals.begin(), s.arrivals.end());
-        std::reverse(s.arrival_angle.begin(), s.arrival_angle.end());
-        std::reverse(s.departures.begin(), s.departures.end());
-        std::reverse(s.departure_angle.begin(), s.departure_angle.end());
-        for (size_t a = 0; a < s.arrivals.size(); ++a) {
-            size_t best = s.departures.size();
-            float best_turn = INFINITY;
-            for (size_t d = 0; d < s.departures.size(); ++d) {
-                if (s.departures[d] < 0) continue; // used
-                // Clockwise angle from "back along the arriving edge" to the leaving edge.
-                float turn = std::fmod(s.arrival_angle[a] - s.departure_angle[d], kTwoPi);
-                if (turn < 0.0f) turn += kTwoPi;
-                if (turn <= 1e-6f) turn += kTwoPi;          // straight back: the last resort
-                if (std::isnan(turn)) turn = 4.0f * kTwoPi; // degenerate geometry: any will do
-                if (best == s.departures.size() || turn < best_turn) {
-                    best = d;
-                    best_turn = turn;
-                }
-            }
-            PENUMBRA_CHECK(best < s.departures.size(), "no leaving edge left to match");
-            s.successor[s.arrivals[a]] = s.departures[best];
-            s.departures[best] = -1;
-        }
+// The edges arriving at and leaving branch vertex v, in increasing edge index, with the angles
+// of their other ends around the light ray through v.
+void gather_branch_edges(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
+                         glm::vec3 light, std::span<const SilhouetteEdge> edges, uint32_t v,
+                         LoopScratch& s) {
+    const glm::vec3 pv = positions[adj.position_index(v)];
+    const glm::vec3 w = pv - light;
+    const float wl = glm::length(w);
+    const LightFrame frame(wl > 0.0f ? w / wl : glm::vec3(0, 0, 1));
+    s.arrivals.clear();
+    s.departures.clear();
+    s.arrival_angle.clear();
+    s.departure_angle.clear();
+    for (int32_t i = s.in_head[v]; i >= 0; i = s.next_in[i]) {
+        s.arrivals.push_back(i);
+        s.arrival_angle.push_back(frame.angle(positions[adj.position_index(edges[i].v0)] - pv));
     }
+    for (int32_t i = s.out_head[v]; i >= 0; i = s.next_out[i]) {
+        s.departures.push_back(i);
+        s.departure_angle.push_back(frame.angle(positions[adj.position_index(edges[i].v1)] - pv));
+    }
+    PENUMBRA_CHECK(s.arrivals.size() == s.departures.size(), "unbalanced silhouette vertex");
+    // The lists were built by prepending; match in increasing edge index for determinism.
+    std::reverse(s.arrivals.begin(), s.arrivals.end());
+    std::reverse(s.arrival_angle.begin(), s.arrival_angle.end());
+    std::reverse(s.departures.begin(), s.departures.end());
+    std::reverse(s.departure_angle.begin(), s.departure_angle.end());
+}
 
-    // Follow successors: a permutation of the edges, so every walk closes.
-    for (size_t i = 0; i < n; ++i) {
+// Pairs each arriving edge at a branch vertex, in order, with the first unused leaving edge
+// reached turning clockwise from back along the arriving edge (silhouette.hpp, "Loops").
+void match_branch(LoopScratch& s) {
+    constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+    for (size_t a = 0; a < s.arrivals.size(); ++a) {
+        size_t best = s.departures.size();
+        float best_turn = INFINITY;
+        for (size_t d = 0; d < s.departures.size(); ++d) {
+            if (s.departures[d] < 0) continue; // used
+            float turn = std::fmod(s.arrival_angle[a] - s.departure_angle[d], kTwoPi);
+            if (turn < 0.0f) turn += kTwoPi;
+            if (turn <= 1e-6f) turn += kTwoPi;          // straight back: the last resort
+            if (std::isnan(turn)) turn = 4.0f * kTwoPi; // degenerate geometry: any will do
+            if (best == s.departures.size() || turn < best_turn) {
+                best = d;
+                best_turn = turn;
+            }
+        }
+        PENUMBRA_CHECK(best < s.departures.size(), "no leaving edge left to match");
+        s.successor[s.arrivals[a]] = s.departures[best];
+        s.departures[best] = -1;
+    }
+}
+
+// Follows successors: a permutation of the edges, so every walk closes.
+void follow_successors(std::span<const SilhouetteEdge> edges, LoopScratch& s,
+                       SilhouetteLoops& loops) {
+    s.visited.assign(edges.size(), 0);
+    for (size_t i = 0; i < edges.size(); ++i) {
         if (s.visited[i]) continue;
         SilhouetteLoop loop{uint32_t(loops.vertices.size()), 0};
         int32_t j = int32_t(i);
@@ -234,7 +240,23 @@ void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
         } while (j != int32_t(i));
         loops.loops.push_back(loop);
     }
+}
 
+} // namespace
+
+void chain_loops(const MeshAdjacency& adj, std::span<const glm::vec3> positions, glm::vec3 light,
+                 std::span<const SilhouetteEdge> edges, LoopScratch& s, SilhouetteLoops& loops) {
+    PENUMBRA_CHECK(positions.size() == adj.vertex_count,
+                   "positions do not match the adjacency's vertex count");
+    loops.clear();
+    link_edges(adj, edges, s);
+    unambiguous_successors(edges, s);
+    for (uint32_t v : s.branch) {
+        ++loops.branch_vertices;
+        gather_branch_edges(adj, positions, light, edges, v, s);
+        match_branch(s);
+    }
+    follow_successors(edges, s, loops);
     for (const SilhouetteEdge& e : edges) { // reset only what was touched
         s.out_head[e.v0] = -1;
         s.in_head[e.v1] = -1;

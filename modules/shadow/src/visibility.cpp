@@ -5,6 +5,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace penumbra::shadow {
 namespace {
 
@@ -30,6 +33,24 @@ int segment_crosses(const glm::dvec3& from, const glm::dvec3& d, const glm::dvec
     return det > 0.0 ? 1 : -1;
 }
 
+
+bool segment_hits_box(glm::vec3 a, glm::vec3 b, glm::vec3 lo, glm::vec3 hi) {
+    glm::vec3 d = b - a;
+    float t0 = 0.0f, t1 = 1.0f;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-30f) {
+            if (a[i] < lo[i] || a[i] > hi[i]) return false;
+            continue;
+        }
+        float ta = (lo[i] - a[i]) / d[i], tb = (hi[i] - a[i]) / d[i];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool light_inside,
@@ -38,6 +59,8 @@ int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool
     const MeshAdjacency& adj = *caster.adjacency;
     PENUMBRA_CHECK(lit.size() == size_t(adj.triangle_count) + 1, "facing does not match caster");
     PENUMBRA_CHECK(caster.positions.size() == adj.vertex_count, "positions do not match caster");
+    const bool has_bounds = caster.bounds_min.x <= caster.bounds_max.x;
+    if (has_bounds && !segment_hits_box(from, to, caster.bounds_min, caster.bounds_max)) return 0;
     const glm::dvec3 o(from), d = glm::dvec3(to) - glm::dvec3(from);
     // Inside: the faces away from the light are the caps, reversed (crossing one from its back
     // counts +1).
@@ -66,9 +89,14 @@ int cap_crossings(const LightShadow& light, std::span<const ShadowCaster> caster
 
 float eye_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 p,
                      bool falloff) {
-    const auto& w = light.wedges.gpu_wedges;
-    int caps = cap_crossings(light, casters, light.light.centre, p);
-    return li::eye_visibility(w.data(), uint32_t(w.size()), light.light.centre, p, caps, falloff);
+    const int caps = cap_crossings(light, casters, light.light.centre, p);
+    // li::eye_visibility over every caster's wedges in turn: the same sum, in the same order, as
+    // over the frame's concatenated array.
+    float li = 1.0f - float(caps);
+    for (const CasterShadow& cs : light.casters)
+        for (const GpuWedge& w : cs.wedges.gpu_wedges)
+            li += li::wedge_correction(w, p, falloff);
+    return li;
 }
 
 float point_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 p,
@@ -78,9 +106,12 @@ float point_visibility(const LightShadow& light, std::span<const ShadowCaster> c
 
 float path_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, float li_e,
                       glm::vec3 e, glm::vec3 p, bool falloff) {
-    const auto& w = light.wedges.gpu_wedges;
-    int caps = cap_crossings(light, casters, e, p);
-    return li_e - float(caps) + li::sum_contributions(w.data(), uint32_t(w.size()), e, p, falloff);
+    const int caps = cap_crossings(light, casters, e, p);
+    float sum = 0.0f;
+    for (const CasterShadow& cs : light.casters)
+        for (const GpuWedge& w : cs.wedges.gpu_wedges)
+            sum += li::wedge_contribution(w, e, p, falloff);
+    return li_e - float(caps) + sum;
 }
 
 } // namespace penumbra::shadow

@@ -1,6 +1,7 @@
 #include "penumbra/game/replay.hpp"
 
 #include "penumbra/core/file.hpp"
+#include "penumbra/shadow/method.hpp"
 
 #include <fmt/format.h>
 
@@ -8,6 +9,20 @@
 #include <sstream>
 
 namespace penumbra::game {
+
+namespace {
+
+// A method field: a shadow-method name, or the number older recordings wrote.
+bool read_method(std::string& method) {
+    static constexpr const char* kNumbered[] = {"wedges", "hard", "none"};
+    if (method.size() == 1 && method[0] >= '0' && method[0] <= '2') {
+        method = kNumbered[method[0] - '0'];
+        return true;
+    }
+    return shadow::parse_shadow_method(method).has_value();
+}
+
+} // namespace
 
 size_t Replay::step_count() const {
     size_t n = 0;
@@ -61,8 +76,8 @@ Result<Replay> parse_replay(std::string_view text, const std::string& name) {
             ReplayConfig c;
             if (!(ls >> c.light_count >> c.radius_scale >> c.method) || c.light_count < 0 ||
                 c.light_count > int(kGameMaxLights) || !std::isfinite(c.radius_scale) ||
-                c.radius_scale < 0.0f || c.method < 0 || c.method > 2)
-                return fail("bad 'c' line: c <frame> <lights 0-4> <radius_scale> <method 0-2> "
+                c.radius_scale < 0.0f || !read_method(c.method))
+                return fail("bad 'c' line: c <frame> <lights 0-4> <radius_scale> <method name> "
                             "[<falloff 0|1>]");
             std::string falloff;
             ls >> falloff;

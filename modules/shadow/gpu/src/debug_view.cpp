@@ -17,7 +17,7 @@ void ShadowDebugView::execute(render::FrameContext& ctx) {
         }
         program_ = *p;
     }
-    const FrameShadows& f = system_.frame();
+    const FrameShadows& f = frame_;
     // Lines: each hull triangle's three edges, then the silhouette edges.
     scratch_.clear();
     std::vector<std::pair<uint32_t, uint32_t>> light_ranges; // [first, count) per light

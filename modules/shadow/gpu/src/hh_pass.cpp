@@ -144,7 +144,7 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
     std::vector<glm::vec4> packed;
     std::vector<int> first(n, 0), count(n, 0);
     for (size_t k = 0; k < n; ++k) {
-        const render::LightInfo& light = ctx.lights[k];
+        const scene::FrameLight& light = ctx.lights[k];
         ctx.timer.begin(fmt::format("hh_light{}", k));
         LightSamples samples;
         if (light.radius > 0.0f) {

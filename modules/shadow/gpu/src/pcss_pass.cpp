@@ -73,7 +73,7 @@ void PcssLiPass::execute(render::FrameContext& ctx) {
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (mix && n > 0) ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(0.0f));
     for (size_t k = 0; k < n; ++k) {
-        const render::LightInfo& light = ctx.lights[k];
+        const scene::FrameLight& light = ctx.lights[k];
         ctx.timer.begin(fmt::format("pcss_light{}", k));
         float far = std::max(1000.0f, light.range); // distances are stored linearly: only a bound
         glm::mat4 vps[6];

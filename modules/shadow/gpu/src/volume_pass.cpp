@@ -10,7 +10,7 @@
 namespace penumbra::shadow {
 
 render::VisibilityMode VolumeLiPass::mode() const {
-    return system_.settings().li_mode == LiMode::Mix ? render::VisibilityMode::Mix
+    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix
                                                      : render::VisibilityMode::PerLight;
 }
 
@@ -28,8 +28,7 @@ void VolumeLiPass::execute(render::FrameContext& ctx) {
         constant_program_ = *c;
         empty_vao_ = gpu::VertexArray::create();
     }
-    const FrameShadows& f = system_.frame();
-    const ShadowSettings& st = system_.settings();
+    const FrameShadows& f = frame_;
     bool new_store = false;
     if (!f.volume_vertices.empty()) {
         // ShadowSystem's volumes are closed and wound outwards (its build_volume; a test checks
@@ -43,8 +42,8 @@ void VolumeLiPass::execute(render::FrameContext& ctx) {
         if (vertices_) vao_.vertex_buffer(0, vertices_, 0, sizeof(glm::vec4));
     }
     size_t n = f.lights.size();
-    bool per_light = st.li_mode != LiMode::Mix;
-    bool mix = st.li_mode != LiMode::PerLight;
+    bool per_light = li_.mode != LiMode::Mix;
+    bool mix = li_.mode != LiMode::PerLight;
     const gpu::Program& vp = ctx.shaders.get(volume_program_);
     const gpu::Program& cp = ctx.shaders.get(constant_program_);
     glDisable(GL_FRAMEBUFFER_SRGB);

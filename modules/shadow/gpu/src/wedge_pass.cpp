@@ -9,8 +9,7 @@
 namespace penumbra::shadow {
 
 render::VisibilityMode WedgeLiPass::mode() const {
-    if (!system_.settings().enabled) return render::VisibilityMode::None;
-    return system_.settings().li_mode == LiMode::Mix ? render::VisibilityMode::Mix
+    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix
                                                      : render::VisibilityMode::PerLight;
 }
 
@@ -47,9 +46,7 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
 }
 
 void WedgeLiPass::execute(render::FrameContext& ctx) {
-    const FrameShadows& f = system_.frame();
-    const ShadowSettings& st = system_.settings();
-    if (!st.enabled) return;
+    const FrameShadows& f = frame_;
     if (program_failed_) return;
     if (auto s = ensure_program(ctx.shaders); !s) {
         log::error("shadow", "{}", s.error().message);
@@ -99,8 +96,8 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
 
     const gpu::Program& prog = ctx.shaders.get(program_);
     prog.use();
-    prog.set("u_falloff", st.falloff);
-    prog.set("u_round", st.round_li);
+    prog.set("u_falloff", li_.falloff);
+    prog.set("u_round", li_.round);
     if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     depth_copy_.bind(2);
     vao_.bind();
@@ -119,7 +116,7 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
     for (const auto& r : f.lights)
         mix_clear += r.eye_li;
     mix_clear = n > 0 ? 255.0f * mix_clear / float(n) : 255.0f;
-    if (st.li_mode == LiMode::Both && n > 0) {
+    if (li_.mode == LiMode::Both && n > 0) {
         // One rasterization per light into two targets. Rebuilt each frame: cheap next to the
         // pass, and never stale when the renderer recreates its targets.
         ctx.li_fbos[render::kMixLayer].bind_and_viewport();
@@ -138,7 +135,7 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
             draw_light(ctx, r, 255.0f, mix_scale);
             ctx.timer.end();
         }
-    } else if (st.li_mode == LiMode::PerLight) {
+    } else if (li_.mode == LiMode::PerLight) {
         for (size_t k = 0; k < n; ++k) {
             const LightShadowRange& r = f.lights[k];
             ctx.timer.begin(fmt::format("li_light{}", k));

@@ -43,16 +43,15 @@ void pass_times_panel(std::span<const CpuTime> cpu, std::span<const gpu::PassTim
 // Shows nothing when `errors` is empty. Returns true when the user asked to reload all.
 bool shader_errors_panel(std::span<const std::string> errors, bool watching);
 
-enum class ShadowMethod : int { Wedges = 0, Hard = 1, None = 2 };
 enum class LiModeChoice : int { PerLight = 0, Mix = 1 };
 
 // The switches DESIGN asks for; a panel edits them, the caller applies them.
 struct ShadowControls {
-    ShadowMethod method = ShadowMethod::Wedges;
+    // The shadow method by name (penumbra/shadow/method.hpp parses it), one of `methods`.
+    std::string method = "wedges";
+    std::vector<std::string> methods = {"wedges", "hard", "none"};
     LiModeChoice li_mode = LiModeChoice::PerLight;
-    // s' = 3s^2 - 2s^3 [§4.2], on: against the 1024-sample reference it lowers the penumbra error
-    // of every generated scene by 5-29 % (penumbra-compare), for one polynomial per wedge.
-    bool falloff = true;
+    bool falloff = true; // s' = 3s^2 - 2s^3 [§4.2]; on: the game's default (its README says why)
     bool wedge_wireframe = false; // ShadowDebugView
     bool silhouettes = false;
     float radius_scale = 1.0f; // multiplies every light's radius

@@ -22,7 +22,7 @@ struct alignas(16) FrameUniforms {
     glm::vec4 camera_pos; // xyz eye, w = near plane
     glm::vec4 viewport;   // w, h, 1/w, 1/h
     glm::vec4 ambient;
-    glm::ivec4 counts; // lights, visibility mode, debug view, falloff
+    glm::ivec4 counts; // lights, visibility mode, debug view, unused
     glm::vec4 light_pos_radius[limits::kMaxLights];
     glm::vec4 light_color[limits::kMaxLights];
 };

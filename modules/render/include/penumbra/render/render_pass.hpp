@@ -12,22 +12,16 @@
 #include "penumbra/render/frame_uniforms.hpp"
 #include "penumbra/render/gpu_scene.hpp"
 #include "penumbra/scene/camera.hpp"
+#include "penumbra/scene/lights.hpp"
 
 #include <span>
 #include <string_view>
 
 namespace penumbra::render {
 
-struct LightInfo {
-    glm::vec3 position{0.0f};
-    float radius = 0.0f;
-    glm::vec3 color{1.0f}; // colour × intensity
-    float range = 0.0f;
-};
-
 struct FrameContext {
     const scene::CameraView& camera;
-    std::span<const LightInfo> lights;   // in file order, at most kMaxLights
+    std::span<const scene::FrameLight> lights; // scene::frame_lights: file order, radius scaled
     const gpu::Texture& depth;           // D32F, reversed-Z (1 near, 0 far / empty)
     const gpu::Buffer& frame_ubo;        // FrameUniforms, bound at 0
     gpu::Texture& li;                    // R32F array, kLiLayers layers, viewport-sized

@@ -41,7 +41,11 @@ public:
     ~Renderer();
 
     void resize(int width, int height);
-    // Draws the registry's WorldGeometry and SphereLights from `camera`.
+    // Draws the registry's WorldGeometry lit by `lights` (the frame's list, scene::frame_lights)
+    // from `camera`, at the camera's size (the targets follow it).
+    void render(ecs::Registry& reg, const scene::CameraView& camera,
+                std::span<const scene::FrameLight> lights);
+    // The same with the registry's lights as they are (radius scale 1).
     void render(ecs::Registry& reg, const scene::CameraView& camera);
     // Blits the frame to the window's default framebuffer (windowed contexts).
     void present(int window_width, int window_height);
@@ -64,7 +68,7 @@ public:
     gpu::PassTimer& timer() { return timer_; }
     GpuScene& gpu_scene() { return scene_; }
     const RenderStats& stats() const { return stats_; }
-    const std::vector<LightInfo>& lights() const { return lights_; }
+    const std::vector<scene::FrameLight>& lights() const { return lights_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
@@ -84,7 +88,7 @@ private:
     gpu::Framebuffer frame_fbo_;
     std::vector<gpu::Framebuffer> li_fbos_;
     gpu::Texture white_;
-    std::vector<LightInfo> lights_;
+    std::vector<scene::FrameLight> lights_;
     VisibilityPass* visibility_ = nullptr;
     std::vector<OverlayPass*> overlays_;
     DebugView debug_view_ = DebugView::None;

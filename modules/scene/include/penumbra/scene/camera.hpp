@@ -37,6 +37,10 @@ CameraView make_view(const glm::mat4& camera_world, const CameraParams& params, 
 CameraView look_at(glm::vec3 eye, glm::vec3 target, const CameraParams& params, int width,
                    int height);
 
+// The distance from the eye to the near plane's corners: no geometry closer than this is drawn,
+// so the shadow passes treat anything within it as possibly around the eye.
+float near_radius(const CameraView& view);
+
 // A camera that frames `bounds` from a pleasant three-quarter view (for scenes without the named
 // camera, DESIGN's conventions).
 CameraView frame_bounds(const Aabb& bounds, const CameraParams& params, int width, int height);

@@ -169,21 +169,14 @@ inline float sum_contributions(const GpuWedge* wedges, uint32_t count, glm::vec3
 }
 
 // LI at X, unclamped, from the light centre (lit: outside every wedge, on every quad plane, so
-// it crosses no quad), given the number of light-facing caster triangles the segment
-// centre -> X crosses.
-inline float eye_visibility(const GpuWedge* wedges, uint32_t count, glm::vec3 light_centre,
-                            glm::vec3 x, int cap_crossings, bool use_falloff) {
-    (void)light_centre; // the centre crosses no quad: only the corrections at X remain
+// it crosses no quad: only the corrections at X remain), given the number of light-facing
+// caster triangles the segment centre -> X crosses.
+inline float eye_visibility(const GpuWedge* wedges, uint32_t count, glm::vec3 x, int cap_crossings,
+                            bool use_falloff) {
     float li = 1.0f - float(cap_crossings);
     for (uint32_t i = 0; i < count; ++i)
         li += wedge_correction(wedges[i], x, use_falloff);
     return li;
-}
-
-// The fraction of the light P sees, in [0, 1]: eye_visibility clamped.
-inline float light_visibility(const GpuWedge* wedges, uint32_t count, glm::vec3 light_centre,
-                              glm::vec3 p, int cap_crossings, bool use_falloff) {
-    return clamp01(eye_visibility(wedges, count, light_centre, p, cap_crossings, use_falloff));
 }
 
 // The LI buffer's clear value for a camera whose segment from the light centre crosses

@@ -18,7 +18,8 @@ namespace penumbra::shadow {
 // crossed from the light's side to the other, -1 the other way. The caps are the light-facing
 // triangles (lit[t] != 0), or, when the light centre is inside the closed caster
 // (`light_inside`, enclosure.hpp), the triangles facing away from it, reversed. A segment from the
-// light centre only ever crosses caps from the light's side.
+// light centre only ever crosses caps from the light's side. A segment that misses the caster's
+// bounds (when it has them) crosses none.
 int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool light_inside,
                   glm::vec3 from, glm::vec3 to);
 
@@ -26,12 +27,14 @@ int cap_crossings(const ShadowCaster& caster, std::span<const uint8_t> lit, bool
 int cap_crossings(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 from,
                   glm::vec3 to);
 
-// LI at p, unclamped: 1 - caps + sum of contributions along light centre -> p. Pass the camera
-// position to get the LI buffer's clear value (keep it unclamped: see li::eye_visibility).
+// LI at p, unclamped: 1 - caps + the wedges' corrections at p, the caps counted along the
+// segment from the light centre (through which every quad plane passes, so the caps and the
+// wedges' hard/soft split agree on which side of a shadow boundary p is). Pass the camera position to get the LI buffer's clear value (keep it
+// unclamped: see li::li_clear_value).
 float eye_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 p,
                      bool falloff);
 
-// The fraction of the light p sees, in [0, 1] (eye_visibility clamped).
+// The fraction of the light p sees, in [0, 1] (eye_visibility clamped): the game's query.
 float point_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 p,
                        bool falloff);
 

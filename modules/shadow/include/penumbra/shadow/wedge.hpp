@@ -1,54 +1,16 @@
-// Penumbra wedges [§4.1] of closed silhouette loops for one spherical light, their GPU packing
-// and their bounding polyhedra for rasterization. README.md gives the reasoning and the numbers.
-//
-// Per silhouette edge A -> B (loop direction, see silhouette.hpp) and light (centre c, radius r):
-//   n      the shadow-volume quad's normal, normalize(cross(A - c, B - A)), out of the volume
-//   front  the plane through the edge and f = c - r*n (outer boundary, s = 1)
-//   back   the plane through the edge and b = c + r*n (inner boundary, s = 0)
-//   sides  at each loop vertex v, one plane shared by the two wedges that meet there, stored
-//          once and used negated (or, at a fold, as is) by the second wedge, so both test the
-//          very same plane. It contains the light ray through v (radial), steered towards the
-//          paper's construction through the front planes' and back planes' intersection lines
-//          (Fig. 5): the plane through the ray and the direction from the back line to the front
-//          line. Radial planes keep a wedge's two side planes from crossing inside it and let
-//          the hard/soft split of li_eval.hpp agree on both sides of every seam.
-//   dirs   the side direction: the two quad normals' average projected into the side plane and
-//          normalised, shared by both wedges (C0 continuity of Eq. 3)
-// Radius 0 gives front = back = the quad plane (back is front negated, bit for bit), so the
-// wedges are exactly the hard shadow volume's quads.
-//
-// Policies:
-//  - Side-plane fallback: the bisector of the two edges seen from the light (radial), when the
-//    front or back planes are (nearly) parallel (collinear edges; always for radius 0), inside
-//    corner fans (steering could reorder the fan), or when steering would meet an edge much more
-//    obliquely than the bisector. Counted in WedgeStats::side_fallbacks.
-//  - Folds: seen from the light, a joint turning by more than 150 degrees (a Z-shaped zig-zag, a
-//    thin spike) gets a side plane square to the arriving edge with both wedges on its same side.
-//  - Crossed side planes (Fig. 6). Where a wedge's side planes still cross inside its sector
-//    (the umbra of a convex occluder closes when the light is larger than it), the wedge is
-//    exactly the intersection of its four half-spaces: the back (or front) quadrilateral becomes
-//    the triangle up to the crossing point and the crossing line an edge of the polyhedron (the
-//    right-hand wedge of Fig. 6). The planes, and so the LI evaluation, are unchanged.
-//  - Acute corners (Fig. 7). At a convex silhouette vertex (a left turn seen from the light)
-//    turning by at least corner_min_turn_deg and less than the fold threshold,
-//    floor(turn / corner_step_deg) extra wedges (at most max_corner_wedges) with zero-length
-//    edges at the vertex are inserted, their quad normals rotating evenly from one edge's to the
-//    next around the light ray: the Haines cone, sampled. A corner wedge whose cone comes out
-//    empty (the fan folded over: a large light, a coarse step) is dropped and its neighbours are
-//    joined directly. The fan covers the outer side; the two edge wedges' inner halves get the
-//    edges' bisector as cut planes so they do not overlap opposite it. Reflex corners get none
-//    unless reflex_corner_wedges. Never for radius 0.
-//  - Front and back planes pass through the edge and f = c - r·n, b = c + r·n (§4.1). Where the
-//    edge's line passes through the light sphere (distance d < r from c) no plane through it is
-//    tangent to the light and those planes would open towards a half-space: r is bounded by d
-//    there (the grazing case, 45° from the quad plane), for corner wedges' virtual edges too.
-//    The quad is unchanged (README).
-//  - Edges (nearly) parallel to the light direction (§8): an edge within
-//    parallel_threshold_deg of the light ray through it is removed and its two neighbours are
-//    joined at the removed edge's endpoint nearer the light (both endpoints lie on almost the
-//    same light ray, so the hard shadow moves by less than the threshold angle). Exactly
-//    degenerate edges (zero length or exactly along the ray) are always removed. A loop left
-//    with fewer than 3 vertices encloses no area seen from the light and is dropped.
+// Penumbra wedges [§4.1] of closed silhouette loops for one spherical light (centre c, radius r),
+// packed for the GPU; their bounding hulls are in hull.hpp. Contract:
+//  - Silhouette edge A -> B (loop direction, silhouette.hpp): quad normal
+//    n = normalize(cross(A - c, B - A)), out of the shadow volume; front and back planes through
+//    the edge and c - r·n, c + r·n; every plane as gpu_wedge.hpp defines it.
+//  - Two consecutive wedges of a loop share one side plane, bit for bit (the second uses it
+//    negated, or as is at a fold), and one side direction (Eq. 3's C0 continuity).
+//  - Radius 0 gives exactly the hard shadow volume's quads: back == -front bit for bit, no corner
+//    wedges.
+//  - Edges (nearly) parallel to the light are removed (§8), acute corners get fans (Fig. 7),
+//    crossed side planes give Fig. 6's hull. Whatever is removed or dropped is counted in
+//    WedgeStats.
+// Why each policy is what it is, with the measurements: modules/shadow/README.md, "Policies".
 #pragma once
 
 #include "penumbra/shadow/adjacency.hpp"
@@ -101,6 +63,8 @@ struct Wedge {
     glm::vec4 quad{0.0f}; // the hard shadow-volume quad's plane (through c and the edge, n)
     glm::vec4 edge{0.0f}; // through the edge, square to the quad, normal towards the light
     glm::vec4 cut_left = kNoCut, cut_right = kNoCut; // inner cuts next to corner fans
+    // Side directions in the side planes (Eq. 2), each shared with the neighbour: the two quad
+    // normals' average projected into the plane [§4.1].
     glm::vec3 left_dir{0.0f}, right_dir{0.0f};
     WedgeKind kind = WedgeKind::Edge;
     uint32_t loop = 0;           // loop index within this light's output
@@ -128,44 +92,6 @@ struct WedgeStats {
     WedgeStats& operator+=(const WedgeStats& o);
 };
 
-// A wedge's bounding polyhedron: the exact intersection of its four half-spaces (every case of
-// Fig. 6), vertices homogeneous (w = 0 at infinity), triangles counter-clockwise seen from
-// outside, each tagged with the face (plane) it lies on.
-struct WedgeHull {
-    glm::vec4 vertices[limits::kMaxHullVertices];
-    uint32_t vertex_count = 0;
-    uint8_t triangles[limits::kMaxHullTriangles][3];
-    WedgeFace faces[limits::kMaxHullTriangles];
-    uint32_t triangle_count = 0;
-    bool crossed_front = false, crossed_back = false;
-};
-
-// Computes the hull of a wedge from its (float) planes. False when the wedge is too degenerate
-// to bound (for example an edge wedge whose endpoint lies outside its own side plane).
-bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
-
-// Keeps the part of a convex hull on the negative side of `plane` (n, d) and closes it with a cap
-// face (WedgeFace::Far), counter-clockwise seen from outside like the rest. Consecutive triangles
-// of one fan with the same face tag other than Far are taken as one planar face (how
-// build_wedge_hull and this function write them). Applies only when
-// every vertex at infinity lies strictly outside (each ray leaves through the plane, so the cut
-// hull is finite); otherwise, or when nothing is outside, or the result would not fit, the hull
-// is left as it was and the function returns false.
-bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane);
-
-// The plane clip_wedge_hull cuts a hull at so that the box [lo, hi] stays whole: square to the
-// mean direction of the hull's rays, just beyond the box's farthest corner along it. False when
-// the hull has no vertex at infinity or its rays spread too wide for one plane.
-bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec4& plane);
-
-// Cuts a hull down to (about) the box [lo, hi]: first at hull_clip_plane (which makes it finite),
-// then at each face of the box, expanded by a small margin, that it crosses. A cut that would
-// not fit the polygon form's limits is skipped (a valid, larger bound). False, and the hull
-// unchanged, when it could not be made finite or its cut form would not fit WedgeHull.
-bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi);
-
-GpuWedge pack_gpu_wedge(const Wedge& wedge);
-
 // Everything one light produces, kept between frames so vectors keep their storage.
 struct WedgeOutput {
     std::vector<Wedge> wedges;
@@ -187,36 +113,28 @@ struct WedgeOutput {
 };
 
 namespace detail {
-// One wedge of a loop before its side planes are known (double precision).
-struct WedgeElement {
-    glm::dvec3 a, b, e, n; // endpoints, unit edge direction, quad normal
-    glm::dvec4 front, back;
-    WedgeKind kind;
-};
-// The side plane shared by two consecutive elements, and its side direction.
-struct WedgeJoint {
-    glm::dvec4 plane; // the first element's right plane (its edge on the negative side)
-    glm::dvec3 dir;
-    bool fallback;       // not steered by the front/back lines (radius 0, hairpins, degenerate)
-    bool same_side;      // the outline folds back: the second element is on the negative side too
-    glm::dvec4 bisector; // the radial bisector plane of the two edges (inner cuts use it)
-    bool hairpin;        // a fold: the plane is square to the arriving edge
-};
+struct WedgeElement;
+struct WedgeJoint;
+struct InnerCuts;
 } // namespace detail
 
-// Per-light working memory of the wedge builder, kept between frames.
+// Per-light working memory of the wedge builder, kept between frames so that a steady frame does
+// not allocate. The element types of `elements`, `joints` and `cuts` are private to the builder
+// (src/wedge_internal.hpp), so the special members are defined where they are complete.
 struct WedgeScratch {
-    struct Cuts {
-        glm::dvec4 left{0.0}, right{0.0};
-        bool has_left = false, has_right = false;
-    };
-    std::vector<Cuts> cuts;
-    std::vector<glm::dvec3> points, joined;
-    std::vector<uint8_t> removed;
-    std::vector<double> turn;
+    WedgeScratch();
+    ~WedgeScratch();
+    WedgeScratch(const WedgeScratch&);
+    WedgeScratch(WedgeScratch&&) noexcept;
+    WedgeScratch& operator=(const WedgeScratch&);
+    WedgeScratch& operator=(WedgeScratch&&) noexcept;
+
+    std::vector<glm::vec3> loop_points;     // one loop's positions (build_wedges)
+    std::vector<glm::dvec3> points, joined; // the loop without its parallel edges, and a spare
+    std::vector<uint8_t> removed;           // per edge of `points`: parallel to the light
     std::vector<detail::WedgeElement> elements;
-    std::vector<detail::WedgeJoint> joints;
-    std::vector<glm::vec3> loop_points;
+    std::vector<detail::WedgeJoint> joints; // joint j: between elements j and j + 1
+    std::vector<detail::InnerCuts> cuts;    // per element
 };
 
 // Appends the wedges of one closed loop given by its vertex positions (edge i runs from

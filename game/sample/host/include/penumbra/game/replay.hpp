@@ -7,10 +7,11 @@
 //   penumbra-game-replay 1
 //   dt 0.016666666666666666
 //   s <frame> <move_x> <move_y> <look_x> <look_y> <run> <jump> <pause> <restart>
-//   c <frame> <light_count> <radius_scale> <method: 0 wedges, 1 hard, 2 none> [<falloff 0|1>]
+//   c <frame> <light_count> <radius_scale> <method> [<falloff 0|1>]
 //
-// A 'c' line without the falloff field comes from before the field existed, when the falloff was
-// off: it reads as off, so those recordings replay as they ran.
+// <method> is a shadow-method name (penumbra/shadow/method.hpp). Older recordings wrote a number
+// (0 wedges, 1 hard, 2 none) and no falloff field when the falloff was off: both still read, so
+// those recordings replay as they ran.
 #pragma once
 
 #include "penumbra/core/error.hpp"
@@ -27,7 +28,7 @@ namespace penumbra::game {
 struct ReplayConfig {
     int light_count = 3;
     float radius_scale = 1.0f;
-    int method = 0;
+    std::string method = "wedges"; // a shadow-method name
     bool falloff = true; // s' = 3s^2 - 2s^3 (the gameplay's visibility query uses it)
     bool operator==(const ReplayConfig&) const = default;
 };

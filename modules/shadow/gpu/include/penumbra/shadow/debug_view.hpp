@@ -6,7 +6,7 @@
 #include "penumbra/gpu/buffer.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/frame.hpp"
 
 namespace penumbra::shadow {
 
@@ -17,13 +17,13 @@ struct DebugViewOptions {
 
 class ShadowDebugView : public render::OverlayPass {
 public:
-    explicit ShadowDebugView(const ShadowSystem& system) : system_(system) {}
+    explicit ShadowDebugView(const FrameShadows& frame) : frame_(frame) {}
     std::string_view name() const override { return "shadow_debug"; }
     void execute(render::FrameContext& ctx) override;
     DebugViewOptions& options() { return options_; }
 
 private:
-    const ShadowSystem& system_;
+    const FrameShadows& frame_;
     DebugViewOptions options_;
     gpu::ProgramHandle program_;
     bool failed_ = false;

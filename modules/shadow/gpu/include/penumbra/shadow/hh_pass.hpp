@@ -16,7 +16,8 @@
 #include "penumbra/render/render_pass.hpp"
 #include "penumbra/scene/bounds.hpp"
 #include "penumbra/shadow/adjacency.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/li_settings.hpp"
+#include "penumbra/shadow/method.hpp"
 
 #include <glm/vec4.hpp>
 
@@ -31,7 +32,7 @@ struct HhOptions {
     uint32_t samples = 256; // per light, up to kMaxSamples; a radius-0 light takes 1
     LiMode li_mode = LiMode::Both;
     bool zpass_when_outside = true; // z-pass for samples whose volumes miss the eye (E&K)
-    static constexpr uint32_t kMaxSamples = 4096;
+    static constexpr uint32_t kMaxSamples = uint32_t(kMaxHhSamples);
 };
 
 struct HhStats {

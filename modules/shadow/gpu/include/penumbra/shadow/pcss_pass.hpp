@@ -11,7 +11,7 @@
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/li_settings.hpp"
 
 #include <glm/mat4x4.hpp>
 

@@ -10,7 +10,8 @@
 
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/frame.hpp"
+#include "penumbra/shadow/li_settings.hpp"
 
 #include <vector>
 
@@ -18,13 +19,15 @@ namespace penumbra::shadow {
 
 class VolumeLiPass : public render::VisibilityPass {
 public:
-    explicit VolumeLiPass(const ShadowSystem& system) : system_(system) {}
+    // Both outlive the pass (the ShadowSystem's frame() and li()).
+    VolumeLiPass(const FrameShadows& frame, const LiSettings& li) : frame_(frame), li_(li) {}
     std::string_view name() const override { return "hard"; }
     render::VisibilityMode mode() const override;
     void execute(render::FrameContext& ctx) override;
 
 private:
-    const ShadowSystem& system_;
+    const FrameShadows& frame_;
+    const LiSettings& li_;
     gpu::ProgramHandle volume_program_, constant_program_;
     bool failed_ = false;
     gpu::Buffer vertices_;

@@ -13,7 +13,8 @@
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
-#include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/frame.hpp"
+#include "penumbra/shadow/li_settings.hpp"
 
 namespace penumbra::shadow {
 
@@ -24,7 +25,8 @@ struct WedgePassOptions {
 
 class WedgeLiPass : public render::VisibilityPass {
 public:
-    explicit WedgeLiPass(const ShadowSystem& system) : system_(system) {}
+    // Both outlive the pass (the ShadowSystem's frame() and li()).
+    WedgeLiPass(const FrameShadows& frame, const LiSettings& li) : frame_(frame), li_(li) {}
     std::string_view name() const override { return "wedges"; }
     render::VisibilityMode mode() const override;
     void execute(render::FrameContext& ctx) override;
@@ -35,7 +37,8 @@ private:
     void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                     float mix_scale);
 
-    const ShadowSystem& system_;
+    const FrameShadows& frame_;
+    const LiSettings& li_;
     gpu::ProgramHandle program_;
     bool program_failed_ = false;
     gpu::Buffer wedges_, vertices_, indices_;

@@ -1,6 +1,6 @@
-// The shared shadow-method parser (penumbra/shadow/shadow_method.hpp): every name both tools
+// The shared shadow-method parser (penumbra/shadow/method.hpp): every name both tools
 // accept, the hh:N bounds, and errors that quote the bad string and list the valid ones. No GL.
-#include "penumbra/shadow/shadow_method.hpp"
+#include "penumbra/shadow/method.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ TEST(ShadowMethod, ParsedValuesHaveTheirKindAndParameters) {
 }
 
 TEST(ShadowMethod, HhSampleCountBounds) {
-    const int max = int(HhOptions::kMaxSamples);
+    const int max = kMaxHhSamples;
     EXPECT_TRUE(parse_shadow_method("hh:1"));
     EXPECT_TRUE(parse_shadow_method("hh:" + std::to_string(max)));
     for (const std::string& bad : {std::string("hh:0"), "hh:" + std::to_string(max + 1),

@@ -1,0 +1,20 @@
+// How the LI passes and the CPU point query evaluate a frame's wedges: which LI layers are
+// written [§7], the falloff [§4.2] and the paper's integer rounding [§4]. Every shadow method
+// writes the layers `mode` asks for, so all methods fill the same layers.
+#pragma once
+
+namespace penumbra::shadow {
+
+enum class LiMode {
+    Mix,      // the paper's single buffer, each light × 255/n [§7]
+    PerLight, // one LI layer per light
+    Both,     // both (LI dumps, comparisons)
+};
+
+struct LiSettings {
+    LiMode mode = LiMode::PerLight;
+    bool falloff = false; // s' = 3s^2 - 2s^3 [§4.2]
+    bool round = true;    // add round(k * (s_i - s_f)) as the paper's integer buffer does
+};
+
+} // namespace penumbra::shadow
