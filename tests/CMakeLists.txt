@@ -8,7 +8,8 @@ target_compile_definitions(penumbra_testing PRIVATE
   PENUMBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PENUMBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-foreach(dir core ecs platform gpu assets module app scene animation shadow shadow_gpu render debug_ui
+foreach(dir core ecs platform gpu assets module app scene animation shadow shadow_gpu render pipeline
+            debug_ui
             sample flythrough tools fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -12,7 +12,7 @@ if(TARGET penumbra_content)
   add_dependencies(test_flythrough penumbra_content) # the CLI tests use generated scenes
 endif()
 
-# A short soak (issue 9): 300 frames with every shader reloaded every 50; memory and GL errors
+# A short soak: 300 frames with every shader reloaded every 50; memory and GL errors
 # checked by the tool itself, frame-time growth only reported (no timing verdicts in tests). The
 # 20,000-frame run is manual: see the tool's header.
 add_test(NAME Soak.ShortRunWithShaderReloads

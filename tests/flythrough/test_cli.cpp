@@ -1,4 +1,4 @@
-// penumbra-flythrough end to end: --help documents the flags, the --dump-li interface of issue 4
+// penumbra-flythrough end to end: --help documents the flags, the --dump-li interface
 // (item 8) writes its files for every available method, errors exit non-zero, a quick sweep
 // writes its report.
 #include "testing/paths.hpp"

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 9 item 2). Clang only: with any other compiler PENUMBRA_FUZZ is
+# libFuzzer targets. Clang only: with any other compiler PENUMBRA_FUZZ is
 # ignored, so gcc builds never see these targets. Configure a separate build tree:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DPENUMBRA_FUZZ=ON
 # Every Penumbra library in that tree is then compiled with coverage instrumentation and

@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <regex>
+#include <sstream>
+
 #include <algorithm>
 
 using namespace penumbra;
@@ -128,6 +132,26 @@ TEST_F(RendererTest, GoldenSceneFrameTime) {
     std::sort(ms.begin(), ms.end());
     std::printf("golden scene 512x512 frame (glFinish wall, %s): median %.2f ms\n",
                 ctx().renderer_string().c_str(), ms[ms.size() / 2]);
+}
+
+// content/shaders/frame.glsl mirrors frame_uniforms.hpp by hand: its constants must be the C++
+// ones (a GLSL array shorter than kMaxLights would read past the block's end).
+TEST(RendererShaders, FrameGlslConstantsMatchTheCpp) {
+    std::ifstream f(test::content_dir() / "shaders" / "frame.glsl");
+    ASSERT_TRUE(f) << "frame.glsl not found";
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string text = ss.str();
+    auto define = [&](const std::string& name) {
+        std::smatch m;
+        const std::regex re("#define " + name + " ([0-9]+)");
+        EXPECT_TRUE(std::regex_search(text, m, re)) << name << " not defined in frame.glsl";
+        return m.empty() ? -1 : std::stoi(m[1]);
+    };
+    EXPECT_EQ(define("PENUMBRA_MAX_LIGHTS"), int(limits::kMaxLights));
+    EXPECT_EQ(define("VIS_NONE"), int(render::VisibilityMode::None));
+    EXPECT_EQ(define("VIS_MIX"), int(render::VisibilityMode::Mix));
+    EXPECT_EQ(define("VIS_PER_LIGHT"), int(render::VisibilityMode::PerLight));
 }
 
 } // namespace

@@ -39,8 +39,7 @@ HullCase hull_cases() {
             LightRun run;
             run.run({c.get()}, l);
             EXPECT_EQ(run.wedges.stats.hull_failures, 0u);
-            hc.wedges.insert(hc.wedges.end(), run.wedges.wedges.begin(),
-                             run.wedges.wedges.end());
+            hc.wedges.insert(hc.wedges.end(), run.wedges.wedges.begin(), run.wedges.wedges.end());
             hc.gpu.insert(hc.gpu.end(), run.gpu().begin(), run.gpu().end());
         }
     for (float r : {0.3f, 2.0f}) { // acute triangles: corner wedges

@@ -1,4 +1,4 @@
-// Robustness scenes (issue 9): each renders the penumbra wedges and the in-engine reference
+// Robustness scenes: each renders the penumbra wedges and the in-engine reference
 // (Heckbert/Herf, hh_pass.hpp) of the same view and checks that the wedges' LI is finite, that
 // its mean error over the receivers is small and that no region is grossly wrong (a light leak or
 // a missing shadow shows as many pixels off by more than half the light). The scenes are the

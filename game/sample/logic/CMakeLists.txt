@@ -1,5 +1,5 @@
 # The game's rules (logic.hpp): no dependency beyond the C++ standard library, position-
-# independent, so the same source can also be built as a MODULE library for hot reload (issue 8).
+# independent, so the same source can also be built as a MODULE library for hot reload.
 penumbra_library(game_logic SOURCES src/logic.cpp)
 
 # The same source as a hot-reloadable MODULE (runtime/module): penumbra-game loads

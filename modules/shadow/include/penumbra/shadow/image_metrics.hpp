@@ -1,5 +1,5 @@
 // Error metrics between a method's LI image and the reference's, as pure functions: what the
-// comparison command's tables report (issue 5). Values are visibilities in [0, 1].
+// comparison command's tables report. Values are visibilities in [0, 1].
 #pragma once
 
 #include <cstddef>

@@ -10,7 +10,7 @@
 // opposite to the cap, as a closed surface must. The stencil test "count == 0" is blind to the
 // sign of a count, so a volume with reversed sides still looks right wherever a ray crosses only
 // sides; it breaks exactly where a ray behind the receiver enters through a side and leaves
-// through the far cap (issue 4 item 5).
+// through the far cap.
 //
 // A point inside a closed caster (enclosure.hpp) caps its volume with the triangles facing away
 // from it, reversed, so that they too face the point; the sides are the same quads.

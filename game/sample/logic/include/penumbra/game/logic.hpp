@@ -1,6 +1,6 @@
 // The sample game's rules as plain functions over host-owned plain data, behind a table of C
 // function pointers, so the same code links statically today and can be built as a hot-reloaded
-// MODULE library (issue 8) without change: the host owns GameState (and the registry, GL and
+// MODULE library without change: the host owns GameState (and the registry, GL and
 // assets); the logic keeps no state of its own, allocates nothing and holds no pointer into the
 // host between calls. Everything it needs from the world arrives through GameHost callbacks (the
 // shadow system's light visibility, the terrain height).
