@@ -18,3 +18,16 @@ endif()
 add_test(NAME Soak.ShortRunWithShaderReloads
   COMMAND penumbra-soak --frames 300 --block 100 --reload-every 50 --size 96 --no-time-check)
 set_tests_properties(Soak.ShortRunWithShaderReloads PROPERTIES LABELS "gl;flythrough" TIMEOUT 300)
+
+# Shader hot reload in the window (exit code 77 = skipped: no xvfb-run or xdotool).
+add_test(NAME FlythroughXvfb.shader_reload_in_window
+  COMMAND bash "${CMAKE_SOURCE_DIR}/tests/testing/xvfb_reload.sh" flythrough
+          "$<TARGET_FILE:penumbra-flythrough>" "${CMAKE_SOURCE_DIR}/content"
+          "${CMAKE_CURRENT_BINARY_DIR}/xvfb_reload"
+          --scene "${PENUMBRA_GENERATED_CONTENT_DIR}/fig13_cylinders.gltf")
+set_tests_properties(FlythroughXvfb.shader_reload_in_window PROPERTIES SKIP_RETURN_CODE 77
+  TIMEOUT 240 LABELS "flythrough;xvfb" RUN_SERIAL TRUE)
+if(PENUMBRA_SANITIZE) # Mesa's GLX driver is unloaded before LeakSanitizer runs (see tests/sample)
+  set_tests_properties(FlythroughXvfb.shader_reload_in_window PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()

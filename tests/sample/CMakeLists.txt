@@ -19,6 +19,14 @@ set_tests_properties(GameXvfb.drive_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOU
 # Under ASan: Mesa's GLX/DRI driver is unloaded before LeakSanitizer runs, so what it keeps until
 # exit shows up as leaks from "<unknown module>" that no suppression can name. Leaks of our own
 # code are checked by every headless test; this one checks the window.
+# Shader hot reload in the game's window (the same script as the flythrough's).
+add_test(NAME GameXvfb.shader_reload_in_window
+  COMMAND bash "${CMAKE_SOURCE_DIR}/tests/testing/xvfb_reload.sh" game
+          "$<TARGET_FILE:penumbra-game>" "${CMAKE_SOURCE_DIR}/content"
+          "${CMAKE_CURRENT_BINARY_DIR}/xvfb_reload")
+set_tests_properties(GameXvfb.shader_reload_in_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
+  LABELS "game;xvfb" RUN_SERIAL TRUE)
 if(PENUMBRA_SANITIZE)
-  set_tests_properties(GameXvfb.drive_window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(GameXvfb.drive_window GameXvfb.shader_reload_in_window PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

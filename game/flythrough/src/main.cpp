@@ -5,17 +5,23 @@
 #include "methods.hpp"
 #include "options.hpp"
 #include "runner.hpp"
+#include "session.hpp"
 
 #include "penumbra/core/log.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdlib>
 
 using namespace penumbra;
 namespace fs = std::filesystem;
 
 namespace {
+
+extern "C" void on_signal(int) {
+    flythrough::request_stop();
+}
 
 fs::path env_or(const char* name, const char* fallback) {
     if (const char* env = std::getenv(name); env && *env) return env;
@@ -139,6 +145,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return cli.exit(e);
     }
+    // A stopped run still writes its screenshot, LI dumps and report.
+    std::signal(SIGTERM, on_signal);
+    std::signal(SIGINT, on_signal);
     opt.frames_given = frames->count() > 0;
     opt.warmup_given = warmup->count() > 0;
     if (opt.quiet) log::set_level(log::Level::Warn);

@@ -14,6 +14,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace penumbra::flythrough {
@@ -21,6 +22,8 @@ namespace penumbra::flythrough {
 namespace fs = std::filesystem;
 
 namespace {
+
+std::atomic<bool> g_stop{false};
 
 Status dump_li(const fs::path& dir, render::Renderer& r, size_t lights) {
     std::error_code ec;
@@ -51,6 +54,10 @@ void append_bytes(void* ctx, void* data, int size) {
 }
 
 } // namespace
+
+void request_stop() {
+    g_stop = true;
+}
 
 std::vector<uint8_t> encode_thumbnail(const Image8& rgba, int width, int& out_w, int& out_h) {
     std::vector<uint8_t> png;
@@ -190,6 +197,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
             anim_ms_ = 0.0;
             FrameRecord rec;
             bool capture = false;
+            if (g_stop) app_->request_quit();
             alive = app_->frame([&](const app::FrameInfo&) {
                 Stopwatch sw;
                 auto path_lights = [&](ecs::Registry& r) {

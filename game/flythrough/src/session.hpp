@@ -98,6 +98,10 @@ private:
     double anim_ms_ = 0.0; // its last duration
 };
 
+// Ends every run at its next frame, which still writes its outputs (a window closed early, or
+// SIGTERM / SIGINT through main's handler). Safe from a signal handler.
+void request_stop();
+
 // Encodes an RGBA8 image as PNG in memory (stb_image_write); box-filters it down to
 // `width` pixels wide first when it is wider.
 std::vector<uint8_t> encode_thumbnail(const Image8& rgba, int width, int& out_w, int& out_h);
