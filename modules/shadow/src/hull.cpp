@@ -25,6 +25,13 @@ bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
+// Empties a hull. Each builder starts with it, so the compiler sees the counts start at 0.
+void clear_hull(WedgeHull& hull) {
+    hull.vertex_count = 0;
+    hull.triangle_count = 0;
+    hull.crossed_front = hull.crossed_back = false;
+}
+
 // Writes a hull's vertices and faces.
 struct HullBuilder {
     WedgeHull& hull;
@@ -61,6 +68,7 @@ struct HullBuilder {
 // Corner wedges (A == B): a polyhedral cone with apex A.
 
 bool build_cone_hull(const Wedge& w, WedgeHull& hull) {
+    clear_hull(hull);
     const dvec4 planes[4] = {dvec4(w.front), dvec4(w.back), dvec4(w.left), dvec4(w.right)};
     const dvec3 normals[4] = {dvec3(planes[0]), dvec3(planes[1]), dvec3(planes[2]),
                               dvec3(planes[3])};
@@ -152,6 +160,7 @@ inline bool ray_crosses(glm::vec3 n, glm::vec3 d) {
 }
 
 bool build_edge_hull(const Wedge& w, WedgeHull& hull) {
+    clear_hull(hull);
     const glm::vec3 A(w.a), nf(w.front), nb(w.back), nl(w.left), nr(w.right);
     // Both endpoints inside the opposite side plane, or the case analysis does not apply.
     const float a_to_right = li::plane_distance(w.right, A);
@@ -239,9 +248,6 @@ int detail::cone_rays(const dvec3 (&normals)[4], ConeRay (&rays)[12]) {
 }
 
 bool build_wedge_hull(const Wedge& w, WedgeHull& hull) {
-    hull.vertex_count = 0;
-    hull.triangle_count = 0;
-    hull.crossed_front = hull.crossed_back = false;
     return w.a == w.b ? build_cone_hull(w, hull) : build_edge_hull(w, hull);
 }
 

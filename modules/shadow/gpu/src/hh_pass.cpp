@@ -118,99 +118,85 @@ bool HeckbertHerfPass::ensure_resources(render::FrameContext& ctx) {
     return true;
 }
 
-void HeckbertHerfPass::execute(render::FrameContext& ctx) {
-    stats_ = {};
-    if (!ensure_resources(ctx)) return;
-    sync_casters(ctx.scene);
-    int w = ctx.depth.width(), h = ctx.depth.height();
-    // The shaders read the scene depth while the volumes depth-test against it: sample a copy.
-    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, w, h, 0, 0, w, h,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+bool HeckbertHerfPass::upload_sample_volumes(glm::vec3 x, glm::vec3 eye) {
+    Stopwatch sw;
+    soup_.clear();
+    int eye_caps = 0;
+    for (auto& [e, c] : casters_) {
+        if (!c->valid) continue;
+        build_point_volume(c->adjacency, c->positions, x, c->scratch, soup_, true);
+        if (options_.zpass_when_outside)
+            eye_caps += cap_crossings(ShadowCaster{&c->adjacency, c->positions}, c->scratch.lit,
+                                      c->scratch.point_inside, x, eye);
+    }
+    const bool zfail = !options_.zpass_when_outside || eye_caps != 0;
+    stats_.cpu_volume_ms += sw.elapsed_ms();
+    stats_.samples++, stats_.zfail_samples += zfail;
+    stats_.volume_vertices += soup_.size();
+    if (!soup_.empty()) {
+        if (vertices_.ensure_capacity(soup_.size() * sizeof(glm::vec4)) || !vao_) {
+            vao_ = gpu::VertexArray::create();
+            vao_.attribute(0, 0, 4, GL_FLOAT);
+            vao_.vertex_buffer(0, vertices_, 0, sizeof(glm::vec4));
+        }
+        vertices_.update(0, std::span<const glm::vec4>(soup_));
+    }
+    return zfail;
+}
 
+void HeckbertHerfPass::accumulate_light(render::FrameContext& ctx, size_t k,
+                                        std::vector<glm::vec4>& packed) {
     // Receivers' bounds: which part of each light sphere can matter.
-    const scene::Aabb& bounds = bounds_;
-    glm::vec3 bc = bounds.empty() ? glm::vec3(0.0f) : 0.5f * (bounds.min + bounds.max);
-    float br = bounds.empty() ? 0.0f : 0.5f * glm::length(bounds.max - bounds.min);
+    const glm::vec3 bc = bounds_.empty() ? glm::vec3(0.0f) : 0.5f * (bounds_.min + bounds_.max);
+    const float br = bounds_.empty() ? 0.0f : 0.5f * glm::length(bounds_.max - bounds_.min);
+    const scene::FrameLight& light = ctx.lights[k];
+    LightSamples samples;
+    if (light.radius > 0.0f) {
+        glm::vec3 axis;
+        const float cap = visible_cap(light.position, bc, br, axis);
+        const uint32_t want = std::clamp<uint32_t>(options_.samples, 1, HhOptions::kMaxSamples);
+        samples = fibonacci_cap_samples(light.position, light.radius, axis, cap, want);
+    } else {
+        samples.centre = light.position;
+        samples.normals = {glm::vec3(0.0f)}; // one sample, weight 1 (the shaders' convention)
+    }
+    for (size_t i = 0; i < samples.normals.size(); ++i)
+        packed.push_back(glm::vec4(samples.position(i), 1.0f)),
+            packed.push_back(glm::vec4(samples.normals[i], 0.0f));
 
-    size_t n = ctx.lights.size();
-    bool per_light = options_.li_mode != LiMode::Mix;
-    bool mix = options_.li_mode != LiMode::PerLight;
     const gpu::Program& vp = ctx.shaders.get(volume_program_);
     const gpu::Program& ap = ctx.shaders.get(accumulate_program_);
-    const gpu::Program& rp = ctx.shaders.get(resolve_program_);
-    glDisable(GL_FRAMEBUFFER_SRGB);
-    if (mix && n > 0) ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(0.0f));
-    uint32_t want = std::clamp<uint32_t>(options_.samples, 1, HhOptions::kMaxSamples);
-    std::vector<glm::vec4> packed;
-    std::vector<int> first(n, 0), count(n, 0);
-    for (size_t k = 0; k < n; ++k) {
-        const scene::FrameLight& light = ctx.lights[k];
-        ctx.timer.begin(fmt::format("hh_light{}", k));
-        LightSamples samples;
-        if (light.radius > 0.0f) {
-            glm::vec3 axis;
-            float cap = visible_cap(light.position, bc, br, axis);
-            samples = fibonacci_cap_samples(light.position, light.radius, axis, cap, want);
-        } else {
-            samples.centre = light.position;
-            samples.normals = {glm::vec3(0.0f)}; // one sample, weight 1 (the shaders' convention)
-        }
-        first[k] = int(packed.size() / 2), count[k] = int(samples.normals.size());
-        for (size_t i = 0; i < samples.normals.size(); ++i)
-            packed.push_back(glm::vec4(samples.position(i), 1.0f)),
-                packed.push_back(glm::vec4(samples.normals[i], 0.0f));
-
-        gpu::Framebuffer& accum_fbo = accum_fbos_[k];
-        accum_fbo.bind_and_viewport();
-        accum_fbo.clear_color(0, glm::vec4(0.0f));
-        for (size_t i = 0; i < samples.normals.size(); ++i) {
-            // CPU: this sample's volumes, and whether the eye sits in one of them.
-            Stopwatch sw;
-            glm::vec3 x = samples.position(i);
-            soup_.clear();
-            int eye_caps = 0;
-            for (auto& [e, c] : casters_) {
-                if (!c->valid) continue;
-                build_point_volume(c->adjacency, c->positions, x, c->scratch, soup_, true);
-                if (options_.zpass_when_outside)
-                    eye_caps +=
-                        cap_crossings(ShadowCaster{&c->adjacency, c->positions}, c->scratch.lit,
-                                      c->scratch.point_inside, x, ctx.camera.position);
-            }
-            bool zfail = !options_.zpass_when_outside || eye_caps != 0;
-            stats_.cpu_volume_ms += sw.elapsed_ms();
-            stats_.samples++, stats_.zfail_samples += zfail;
-            stats_.volume_vertices += soup_.size();
-            if (!soup_.empty()) {
-                if (vertices_.ensure_capacity(soup_.size() * sizeof(glm::vec4)) || !vao_) {
-                    vao_ = gpu::VertexArray::create();
-                    vao_.attribute(0, 0, 4, GL_FLOAT);
-                    vao_.vertex_buffer(0, vertices_, 0, sizeof(glm::vec4));
-                }
-                vertices_.update(0, std::span<const glm::vec4>(soup_));
-            }
-            // GPU: count, then add this sample's weight where lit.
-            glClearNamedFramebufferiv(accum_fbo.id(), GL_STENCIL, 0,
-                                      std::array<GLint, 1>{0}.data());
-            vp.use();
-            if (vao_) vao_.bind();
-            detail::count_volume_stencil(0, GLsizei(soup_.size()), zfail);
-            detail::stencil_select_lit();
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_ONE, GL_ONE);
-            ap.use();
-            ap.set("u_sample_pos", x);
-            ap.set("u_sample_normal", samples.normals[i]);
-            depth_copy_.bind(2);
-            empty_vao_.bind();
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-            glDisable(GL_BLEND);
-            glDisable(GL_STENCIL_TEST);
-        }
-        ctx.timer.end();
+    gpu::Framebuffer& accum_fbo = accum_fbos_[k];
+    accum_fbo.bind_and_viewport();
+    accum_fbo.clear_color(0, glm::vec4(0.0f));
+    for (size_t i = 0; i < samples.normals.size(); ++i) {
+        const glm::vec3 x = samples.position(i);
+        const bool zfail = upload_sample_volumes(x, ctx.camera.position);
+        // Count, then add this sample's weight where lit.
+        glClearNamedFramebufferiv(accum_fbo.id(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
+        vp.use();
+        if (vao_) vao_.bind();
+        detail::count_volume_stencil(0, GLsizei(soup_.size()), zfail);
+        detail::stencil_select_lit();
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        ap.use();
+        ap.set("u_sample_pos", x);
+        ap.set("u_sample_normal", samples.normals[i]);
+        depth_copy_.bind(2);
+        empty_vao_.bind();
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_BLEND);
+        glDisable(GL_STENCIL_TEST);
     }
-    // Resolve: every light's own layer, then the mix (the wedge pass's order).
-    samples_.update(0, std::span<const glm::vec4>(packed));
+}
+
+void HeckbertHerfPass::resolve(render::FrameContext& ctx, std::span<const int> first,
+                               std::span<const int> count) {
+    const size_t n = ctx.lights.size();
+    const bool per_light = options_.li_mode != LiMode::Mix;
+    const bool mix = options_.li_mode != LiMode::PerLight;
+    const gpu::Program& rp = ctx.shaders.get(resolve_program_);
     rp.use();
     depth_copy_.bind(2);
     accum_.bind(3);
@@ -218,6 +204,7 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
     empty_vao_.bind();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_STENCIL_TEST);
+    // Every light's own layer, then the mix (the wedge pass's order).
     for (int pass = 0; pass < 2; ++pass) {
         if ((pass == 0 && !per_light) || (pass == 1 && !mix)) continue;
         if (pass == 1) {
@@ -235,6 +222,31 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
         }
         glDisable(GL_BLEND);
     }
+}
+
+void HeckbertHerfPass::execute(render::FrameContext& ctx) {
+    stats_ = {};
+    if (!ensure_resources(ctx)) return;
+    sync_casters(ctx.scene);
+    const int w = ctx.depth.width(), h = ctx.depth.height();
+    // The shaders read the scene depth while the volumes depth-test against it: sample a copy.
+    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, w, h, 0, 0, w, h,
+                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    const size_t n = ctx.lights.size();
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    if (options_.li_mode != LiMode::PerLight && n > 0)
+        ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(0.0f));
+    std::vector<glm::vec4> packed;
+    std::vector<int> first(n, 0), count(n, 0);
+    for (size_t k = 0; k < n; ++k) {
+        ctx.timer.begin(fmt::format("hh_light{}", k));
+        first[k] = int(packed.size() / 2);
+        accumulate_light(ctx, k, packed);
+        count[k] = int(packed.size() / 2) - first[k];
+        ctx.timer.end();
+    }
+    samples_.update(0, std::span<const glm::vec4>(packed));
+    resolve(ctx, first, count);
     glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);

@@ -45,15 +45,8 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
     }
 }
 
-void WedgeLiPass::execute(render::FrameContext& ctx) {
+void WedgeLiPass::upload() {
     const FrameShadows& f = frame_;
-    if (program_failed_) return;
-    if (auto s = ensure_program(ctx.shaders); !s) {
-        log::error("shadow", "{}", s.error().message);
-        program_failed_ = true;
-        return;
-    }
-
     Stopwatch upload;
     if (!f.wedges.empty()) {
         wedges_.ensure_capacity(f.wedges.size() * sizeof(GpuWedge));
@@ -76,7 +69,9 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
         if (indices_) vao_.index_buffer(indices_);
     }
     upload_ms_ = upload.elapsed_ms();
+}
 
+void WedgeLiPass::copy_depth(render::FrameContext& ctx) {
     // The fragment shader reads the scene depth while the same depth buffer depth-tests the
     // wedges: sample a copy, not the attachment (no feedback loop). A depth blit, since
     // glCopyImageSubData of depth-stencil images is not dependable on every driver.
@@ -93,24 +88,11 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
     glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, ctx.depth.width(),
                            ctx.depth.height(), 0, 0, ctx.depth.width(), ctx.depth.height(),
                            GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+}
 
-    const gpu::Program& prog = ctx.shaders.get(program_);
-    prog.use();
-    prog.set("u_falloff", li_.falloff);
-    prog.set("u_round", li_.round);
-    if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
-    depth_copy_.bind(2);
-    vao_.bind();
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    glDisable(GL_FRAMEBUFFER_SRGB);
-    // Hull faces at infinity lie on the far clip plane, and faces between the eye and the near
-    // plane would be clipped: depth clamp keeps both (the shader clips the segment exactly).
-    glEnable(GL_DEPTH_CLAMP);
-
-    size_t n = f.lights.size();
+void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
+    const FrameShadows& f = frame_;
+    const size_t n = f.lights.size();
     const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
     float mix_clear = 0.0f;
     for (const auto& r : f.lights)
@@ -153,6 +135,33 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
             draw_light(ctx, r, mix_scale, 0.0f);
         ctx.timer.end();
     }
+}
+
+void WedgeLiPass::execute(render::FrameContext& ctx) {
+    if (program_failed_) return;
+    if (auto s = ensure_program(ctx.shaders); !s) {
+        log::error("shadow", "{}", s.error().message);
+        program_failed_ = true;
+        return;
+    }
+    upload();
+    copy_depth(ctx);
+    const gpu::Program& prog = ctx.shaders.get(program_);
+    prog.use();
+    prog.set("u_falloff", li_.falloff);
+    prog.set("u_round", li_.round);
+    if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
+    depth_copy_.bind(2);
+    vao_.bind();
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    // Hull faces at infinity lie on the far clip plane, and faces between the eye and the near
+    // plane would be clipped: depth clamp keeps both (the shader clips the segment exactly).
+    glEnable(GL_DEPTH_CLAMP);
+    draw_layers(ctx);
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -57,6 +58,13 @@ private:
     struct Caster;
     bool ensure_resources(render::FrameContext& ctx);
     void sync_casters(const render::GpuScene& scene);
+    // Sample i's volumes of every caster into soup_ and the VBO; true when the eye is inside one
+    // of them (z-fail needed).
+    bool upload_sample_volumes(glm::vec3 sample, glm::vec3 eye);
+    // Light k's samples accumulated into layer k of accum_; its samples appended to `packed`.
+    void accumulate_light(render::FrameContext& ctx, size_t k, std::vector<glm::vec4>& packed);
+    // The accumulated layers divided by their totals into the LI layers (and the 255/n mix).
+    void resolve(render::FrameContext& ctx, std::span<const int> first, std::span<const int> count);
 
     HhOptions options_;
     HhStats stats_;

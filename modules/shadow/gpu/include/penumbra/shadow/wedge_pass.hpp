@@ -34,6 +34,9 @@ public:
 
 private:
     Status ensure_program(gpu::ShaderLibrary& shaders);
+    void upload();                               // the frame's wedges, hull vertices, indices
+    void copy_depth(render::FrameContext& ctx);  // the depth the fragment shader samples
+    void draw_layers(render::FrameContext& ctx); // per light, mix or both, as li_.mode asks
     void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                     float mix_scale);
 
