@@ -125,7 +125,14 @@ TEST(GameLogic, LightBurnsPenumbraBurnsLessUmbraRecharges) {
     GameVec3 p = lit.player.position;
     float dx = l.position.x - p.x, dy = l.position.y - (p.y + 1.1f), dz = l.position.z - p.z;
     float d2 = dx * dx + dy * dy + dz * dz;
-    EXPECT_NEAR(l.exposure, l.intensity / d2, 0.25f * l.intensity / d2);
+    // Irradiance at the chest, 1.1 m up, not at the visibility query pushed 0.45 m towards the
+    // orb (logic.cpp's kChestHeight, kSampleOffset): the same float expression, so only
+    // rounding may differ. The pushed point would read (d / (d - 0.45))^2 brighter.
+    const float d = std::sqrt(d2);
+    ASSERT_GT(d, 2.0f * 0.45f); // far enough for the query to be pushed
+    EXPECT_FLOAT_EQ(l.exposure, l.intensity / d2);
+    const float pushed = l.intensity / ((d - 0.45f) * (d - 0.45f));
+    EXPECT_GT(std::abs(pushed - l.exposure), 0.05f * l.exposure); // the check tells them apart
 
     // In shadow after burning: energy comes back at the recharge rate.
     FakeWorld w;

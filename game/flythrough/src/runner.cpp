@@ -90,15 +90,13 @@ void print_table(const std::vector<RunResult>& runs, const SystemInfo& info) {
     if (!runs.empty()) std::printf("GPU figures: %s\n", runs[0].gpu_source.c_str());
 }
 
-// Runs `spec` once per available method (in the same session: the ratios hold).
-// Methods that said Unsupported are skipped (and warned about) once. Heckbert/Herf renders N
+// Runs `spec` once per method (in the same session: the ratios hold). Heckbert/Herf renders N
 // hard shadows per light per frame (seconds on llvmpipe), so it runs `ref_frames` frames after at
 // most one warm-up: enough for its ratio, short enough for the suite.
 Status run_methods(Session& session, const RunSpec& base, const std::vector<Method>& methods,
                    std::vector<RunResult>& out, std::vector<double>* values, double value,
-                   std::set<std::string>& unsupported, int ref_frames) {
+                   int ref_frames) {
     for (const Method& m : methods) {
-        if (unsupported.count(m.name())) continue;
         RunSpec spec = base;
         spec.method = m;
         if (m.kind == MethodKind::HeckbertHerf) {
@@ -106,15 +104,7 @@ Status run_methods(Session& session, const RunSpec& base, const std::vector<Meth
             spec.warmup = std::min(spec.warmup, 1);
         }
         auto r = session.run(spec);
-        if (!r) {
-            if (r.error().code == Errc::Unsupported) {
-                log::warn("flythrough", "skipping {} in every run: {}", m.name(),
-                          r.error().message);
-                unsupported.insert(m.name());
-                continue;
-            }
-            return r.error();
-        }
+        if (!r) return r.error();
         out.push_back(std::move(*r));
         if (values) values->push_back(value);
     }
@@ -179,7 +169,6 @@ int run_sweep(const Options& opt) {
     auto session = open_session(opt);
     if (!session) return fail(session.error(), 2);
     std::vector<RunResult> runs;
-    std::set<std::string> unsupported;
     SweepInfo sweep{opt.sweep, {}};
     for (double v : values) {
         RunSpec spec = base_spec(opt);
@@ -213,7 +202,7 @@ int run_sweep(const Options& opt) {
             spec.light_radius = float(v);
             spec.label = fmt::format("radius={}", v);
         }
-        if (auto s = run_methods(**session, spec, *methods, runs, &sweep.values, v, unsupported,
+        if (auto s = run_methods(**session, spec, *methods, runs, &sweep.values, v,
                                  opt.ref_frames);
             !s)
             return fail(s.error());
@@ -240,7 +229,6 @@ int run_suite(const Options& opt) {
     auto session = open_session(opt);
     if (!session) return fail(session.error(), 2);
     std::vector<RunResult> runs;
-    std::set<std::string> unsupported;
     for (const char* name : scenes) {
         fs::path file = opt.generated_dir / (std::string(name) + ".gltf");
         if (!fs::exists(file))
@@ -254,7 +242,7 @@ int run_suite(const Options& opt) {
         spec.path = *path;
         spec.frames = opt.frames_given ? opt.frames : (opt.quick ? 4 : 24);
         spec.warmup = opt.warmup_given ? opt.warmup : (opt.quick ? 1 : 3);
-        if (auto s = run_methods(**session, spec, *methods, runs, nullptr, 0.0, unsupported,
+        if (auto s = run_methods(**session, spec, *methods, runs, nullptr, 0.0,
                                  opt.ref_frames);
             !s)
             return fail(s.error());
