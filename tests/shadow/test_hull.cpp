@@ -240,10 +240,30 @@ TEST(ShadowHull, IndexedTriangleListTagsWedgesAndFaces) {
         }
         ASSERT_LT(wedge, out.wedges.size());
         ++per_wedge[wedge];
-        // The triangle is the one build_wedge_hull gives for that wedge.
     }
     for (uint32_t n : per_wedge)
         EXPECT_GE(n, 4u); // every wedge has a hull
+    // Each triangle is the one build_wedge_hull gives for its wedge (cut as the builder cuts it),
+    // corners and face in the same order, wedge after wedge.
+    const WedgeOptions& wo = run.options.wedges;
+    size_t t_out = 0;
+    for (uint32_t k = 0; k < out.wedges.size(); ++k) {
+        WedgeHull h;
+        ASSERT_TRUE(build_wedge_hull(out.wedges[k], h));
+        if (wo.clip_hulls) clip_hull_to_box(h, wo.receivers_min, wo.receivers_max);
+        ASSERT_EQ(per_wedge[k], h.triangle_count) << "wedge " << k;
+        for (uint32_t t = 0; t < h.triangle_count; ++t, ++t_out) {
+            ASSERT_LT(t_out, out.hull_faces.size());
+            EXPECT_EQ(out.hull_faces[t_out], uint8_t(h.faces[t])) << "wedge " << k << " face " << t;
+            for (int c = 0; c < 3; ++c) {
+                const GpuWedgeVertex& v = out.hull_vertices[out.hull_indices[3 * t_out + c]];
+                EXPECT_EQ(v.wedge, k);
+                EXPECT_EQ(v.position, h.vertices[h.triangles[t][c]])
+                    << "wedge " << k << " triangle " << t << " corner " << c;
+            }
+        }
+    }
+    EXPECT_EQ(t_out, out.hull_faces.size());
     // Switched off: no triangles, same wedges.
     LightRun off;
     off.options.wedges.build_hulls = false;

@@ -78,7 +78,8 @@ TEST(ShadowLeak, ClosedCastersTelescope) {
 }
 
 TEST(ShadowLeak, PaperEntryExitFormIsCameraDependent) {
-    // The same points reached from different cameras: ours is exact; the paper's form is printed.
+    // The same points reached from different cameras: ours is exact, the paper's form is not
+    // (the reason this module evaluates the path-independent form: modules/shadow/README.md).
     Caster c(humanoid_blob(glm::vec3(0, 0, -1), 2.0f));
     LightRun run;
     run.run({&c}, ShadowLight{{-1.5f, 1.0f, 4.0f}, 1.0f});
@@ -105,6 +106,11 @@ TEST(ShadowLeak, PaperEntryExitFormIsCameraDependent) {
                 ours_off, n, paper_off, paper_worst);
     EXPECT_EQ(n, 800);
     EXPECT_EQ(ours_off, 0);
+    // Measured 198 of 800 paths off by more than 0.01, worst 0.74 (README); a paper form that
+    // agreed with itself here would make the path-independent evaluation needless. The bounds
+    // leave room for changes to the wedges, not for the form to become consistent.
+    EXPECT_GT(paper_off, 80);
+    EXPECT_GT(paper_worst, 0.25);
 }
 
 TEST(ShadowLeak, FalloffTelescopesToo) {

@@ -6,7 +6,6 @@
 #include "penumbra/core/log.hpp"
 
 #include <cstdio>
-#include <set>
 #include <sstream>
 
 namespace penumbra::flythrough {
