@@ -1,6 +1,5 @@
 // PNG through libpng's simplified png_image API. 16-bit files are written with the raw
-// (big-endian) low-level API because the simplified API treats 16-bit data as linear light and
-// adds gamma chunks that other tools would apply; LI values are counts, not light.
+// (big-endian) low-level API (why: runtime/core/README.md).
 #include "penumbra/core/image.hpp"
 
 #include <png.h>

@@ -1,6 +1,5 @@
-// Job system: one shared queue under a mutex. Work items are coarse (a chunk of a parallel_for,
-// one light's wedges), so queue contention is negligible next to the work; the waiting thread
-// runs queued items itself instead of sleeping, which also makes nesting safe.
+// Job system: one shared queue under a mutex (why one: runtime/core/README.md); the waiting
+// thread runs queued items itself instead of sleeping, which also makes nesting safe.
 #include "penumbra/core/jobs.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
-// Load, swap, probation and rollback. The order of a swap matters: the new library is fully
-// checked while the old one still runs, so a bad build never interrupts the game; the old one is
-// closed only once the new one has survived its probation.
+// Load, swap, probation and rollback. The order of a swap matters (why: runtime/module/README.md,
+// "Load beside, close after probation"): the new library is fully checked while the old one
+// still runs, and the old one is closed only once the new one has survived its probation.
 #include "penumbra/module/reloader.hpp"
 
 #include "penumbra/core/clock.hpp"

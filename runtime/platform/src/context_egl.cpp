@@ -139,10 +139,8 @@ Result<std::unique_ptr<Context>> create_egl_context(const ContextDesc& desc) {
         return unavailable("neither EGL_MESA_platform_surfaceless nor EGL_EXT_platform_device "
                            "gave a display");
     EGLint major = 0, minor = 0;
-    // The display is initialized once and never terminated. eglTerminate would end it for every
-    // context on it (tests hold several), and Mesa unloads its driver there, leaking a few blocks
-    // that LeakSanitizer then reports from an unmapped module. A display is a process singleton;
-    // keeping it also makes every later context creation cheap.
+    // The display is a process singleton, initialized once and never terminated (why:
+    // runtime/platform/README.md, "The EGL display is never terminated").
     if (!eglInitialize(dpy, &major, &minor)) return unavailable("eglInitialize failed");
     auto fail = [&](std::string_view what) { return unavailable(what); };
     if (!eglBindAPI(EGL_OPENGL_API)) return fail("eglBindAPI(EGL_OPENGL_API) failed");

@@ -12,7 +12,7 @@ namespace penumbra::game {
 
 namespace {
 
-// A method field: a shadow-method name, or the number older recordings wrote.
+// A method field: a shadow-method name, or a number (0 wedges, 1 hard, 2 none).
 bool read_method(std::string& method) {
     static constexpr const char* kNumbered[] = {"wedges", "hard", "none"};
     if (method.size() == 1 && method[0] >= '0' && method[0] <= '2') {
@@ -83,7 +83,7 @@ Result<Replay> parse_replay(std::string_view text, const std::string& name) {
             ls >> falloff;
             if (falloff != "" && falloff != "0" && falloff != "1")
                 return fail("bad 'c' line: the falloff field is 0 or 1");
-            c.falloff = falloff == "1"; // absent: recorded before the field, when it was off
+            c.falloff = falloff == "1"; // absent: off
             if (!f.steps.empty()) return fail("'c' must come before the frame's steps");
             f.config = c;
             continue;

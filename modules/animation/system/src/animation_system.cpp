@@ -67,7 +67,7 @@ std::vector<Planned> plan_from_hints(ecs::Registry& reg, ecs::Entity ie,
         a.instance = ie;
         out.push_back({inst.nodes[size_t(roots[r])], std::move(a)});
     }
-    // The rest keeps today's behaviour (clip 0) where clip 0 moves any of it.
+    // The nodes under no hint play clip 0 on the instance entity, when clip 0 moves any of them.
     if (!parts.rest.empty() && !bind_clip(m, 0, make_scope(m, parts.rest)).channels.empty()) {
         Animator a = looping(0, 0.0f);
         a.nodes = std::move(parts.rest);

@@ -1,8 +1,8 @@
-// A Dear ImGui context drawn after the renderer, straight into the window's framebuffer (so
-// text stays crisp and is not sRGB-encoded twice). With a GLFW window it takes input through
-// ImGui's GLFW backend (chained after the platform's own callbacks, so the game still sees every
-// key); headless (window == nullptr) it draws with the OpenGL3 backend alone into whatever
-// framebuffer is bound, which lets tests and screenshots include the HUD.
+// A Dear ImGui context drawn after the renderer, straight into the window's framebuffer (why:
+// modules/debug_ui/README.md). With a GLFW window it takes input through ImGui's GLFW backend
+// (chained after the platform's own callbacks, so the game still sees every key); headless
+// (window == nullptr) it draws with the OpenGL3 backend alone into whatever framebuffer is
+// bound, which lets tests and screenshots include the HUD.
 // One DebugUi per process: ImGui's backends keep global state.
 #pragma once
 

@@ -1,7 +1,6 @@
 // Camera maths shared by the renderer, the shadow pass and tools. Penumbra uses reversed-Z with
 // an infinite far plane: clip control [0,1], depth 1 at the near plane and 0 at infinity, a
-// D32F buffer cleared to 0 with depth func GREATER. Infinite far is what shadow volumes and
-// wedges extruded to infinity need; reversed-Z keeps float depth precise far away.
+// D32F buffer cleared to 0 with depth func GREATER (why: modules/scene/README.md).
 #pragma once
 
 #include "penumbra/scene/bounds.hpp"

@@ -1,4 +1,4 @@
-// CPU images and PNG files (through libpng's simplified API): 8-bit RGBA/RGB/gray for
+// CPU images and PNG files (through libpng): 8-bit RGBA/RGB/gray for
 // screenshots and goldens, 16-bit gray for LI dumps (65535 = fully lit). Rows are top first.
 #pragma once
 

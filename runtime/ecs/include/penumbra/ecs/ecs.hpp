@@ -1,5 +1,5 @@
 // The whole ECS in one include: entities, sparse sets, storages, views, the registry and the
-// system scheduler. See runtime/ecs/README.md for the rules they follow.
+// system scheduler. Each header states its rules; runtime/ecs/README.md gives the reasons.
 #pragma once
 
 #include "penumbra/ecs/entity.hpp"

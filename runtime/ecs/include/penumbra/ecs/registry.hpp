@@ -15,10 +15,12 @@
 //   before T is destroyed (the component is still readable through get<T>). Hooks of one event
 //   run in registration order. destroy(e) removes e's components in reverse order of their
 //   types' first use in this registry, firing each type's remove hooks first; e is alive() until
-//   all of them ran. clear() destroys entities from the highest slot down, the same way.
+//   all of them ran. clear() destroys entities from the highest slot down, the same way, and
+//   also destroys the entities its hooks create.
 //   emplace_or_replace() on a present component assigns a new value and fires no hook.
 //   Hooks may change the registry (add or remove components, create or destroy entities, add or
-//   remove hooks; a hook added while an event fires runs from the next event). Not allowed:
+//   remove hooks; a hook added while an event fires runs from the next event, a hook removed
+//   while it fires stops at once). Not allowed:
 //   adding a component to an entity that is being destroyed (contract violation), and removing
 //   in an on_add hook the component being added (contract violation in emplace). Removing T from
 //   e inside an on_remove<T> hook for e is a no-op (the removal is already under way).
@@ -26,7 +28,9 @@
 //   reused only after the outer removal finished.
 //   The destructor fires no hooks: call clear() first when hooks release outside resources.
 // - Resources: set_resource<T> constructs (or replaces) the one T; they live until the registry
-//   dies (clear() keeps them) and are destroyed in reverse order of first set.
+//   dies (clear() keeps them) and are destroyed after all components, in reverse order of
+//   first set.
+// - Const access: a const Registry& hands out const T& only (get, try_get, resource, view).
 // - Iteration and changes during it: see view.hpp. References to components: see storage.hpp.
 #pragma once
 

@@ -4,11 +4,13 @@
 // by their after/before lists (names of systems in the same phase); systems the lists leave
 // unordered keep the order in which they were added, so the result is deterministic.
 //
-// Errors are data errors (Status), since system lists come from modules and config:
-//   add_system: no name, no function, unknown phase, duplicate name       -> Errc::InvalidArgument
+// Errors are data errors (Status; why: runtime/ecs/README.md):
+//   add_system: no name, no function, duplicate name, unknown phase
+//               (the message lists the phases)                            -> Errc::InvalidArgument
 //   remove_system / set_enabled: unknown name                             -> Errc::InvalidArgument
 //   build: unknown name in after/before, name of another phase's system,
-//          a cycle (the message lists the cycle: "a -> b -> a")           -> Errc::InvalidData
+//          a cycle (the message lists the cycle, "a -> b -> a", and the
+//          systems it leaves unordered)                                   -> Errc::InvalidData
 // run() builds first when the systems changed; if that build fails it logs the error once (channel
 // "ecs") and runs nothing until the systems change again — it never runs a half-ordered frame.
 //

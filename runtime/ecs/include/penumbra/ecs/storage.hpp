@@ -34,9 +34,9 @@ class Storage final : public SparseSet {
 public:
     // Bytes per component page (a power-of-two count of components fits in it). Large on
     // purpose: iteration streams through a page at memory speed, but each page boundary restarts
-    // the hardware prefetcher; with 12 KiB pages a two-component view ran about 2x slower at 1M
-    // entities than with 192 KiB ones (bench_ecs). glibc serves blocks this size with mmap, and
-    // untouched parts of a page cost no physical memory, so a small storage stays cheap.
+    // the hardware prefetcher (bench_ecs figures: runtime/ecs/README.md). glibc serves blocks this
+    // size with mmap, and untouched parts of a page cost no physical memory, so a small storage
+    // stays cheap.
     static constexpr size_t kPageBytes = size_t(1) << 18; // 256 KiB
 
 private:

@@ -3,10 +3,9 @@
 // every line keeps its original file (source-string number S = index into `files`) and line.
 // map_shader_log() turns compiler logs back into `path/to/file.glsl:12: error: ...`.
 //
-// Line numbers carry the file too: line n of file S is emitted as line S*kShaderLineStride + n.
-// Mesa does not report S reliably (some errors inside an included file come back as source 0,
-// with the right line and column), so the mapping trusts the line number, which it does get
-// right; S is still emitted for tools that read it.
+// Line numbers carry the file too: line n of file S is emitted as line S*kShaderLineStride + n,
+// and the mapping takes the file from the line number, not from S (why: runtime/gpu/README.md);
+// S is still emitted for tools that read it.
 //
 // Not a full preprocessor: includes are expanded unconditionally (an #include inside #if 0 is
 // still read), and only `#include "..."` (quotes) is recognized; both are documented choices.

@@ -1,16 +1,16 @@
 // Runs a call into freshly loaded module code so that a hardware fault in it (SIGSEGV, SIGBUS,
 // SIGFPE, SIGILL) or an abort() (failed assert) returns to the caller instead of killing the
 // game: sigsetjmp before the call, siglongjmp out of the signal handler. Used only for a new
-// module's first frames (its probation, see reloader.hpp), where the alternative is losing the
-// session to a typo.
+// module's first frames (its probation, see reloader.hpp; why a guard: runtime/module/README.md).
 //
 // What this does and does not make safe: the frames between the fault and the guard are
-// abandoned (no destructors run), which is acceptable because they belong to a module that is
-// about to be unloaded, and the host restores its own state from a snapshot taken before the call.
-// A fault while the module held a lock (inside malloc, say) could still deadlock later; a module
-// that corrupts host memory before faulting is not undone. Faults on other threads, or outside a
-// guarded call, go to whatever handler was installed before (default: the process dies).
-// The handlers run on an alternate signal stack, so a stack overflow in the module is caught too.
+// abandoned (no destructors run); the caller restores its own state from a snapshot taken before
+// the call. A fault while the module held a lock (inside malloc, say) could still deadlock later;
+// a module that corrupts host memory before faulting is not undone; infinite loops, _exit and
+// sanitizer reports are not caught. The handlers are installed only while a guarded call runs;
+// faults on other threads, or outside a guarded call, go to whatever handler was installed before
+// (default: the process dies). The handlers run on an alternate signal stack, so a stack overflow
+// in the module is caught too.
 #pragma once
 
 #include <string>

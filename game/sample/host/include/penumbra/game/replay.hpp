@@ -1,6 +1,5 @@
 // Input recording and replay. A recording is the exact GameInput of every fixed step, grouped by
-// the rendered frame it ran in (the shadow query reads the wedges of the last rendered frame, so
-// a replay must run the same steps between the same renders to reproduce a run bit for bit),
+// the rendered frame it ran in (why: game/sample/README.md, "Fixed step, repeatable replays"),
 // plus the switches that change gameplay (light count, radius scale, shadow method, falloff) when
 // they change. Text, one line per step, floats printed so they read back exactly:
 //
@@ -9,9 +8,8 @@
 //   s <frame> <move_x> <move_y> <look_x> <look_y> <run> <jump> <pause> <restart>
 //   c <frame> <light_count> <radius_scale> <method> [<falloff 0|1>]
 //
-// <method> is a shadow-method name (penumbra/shadow/method.hpp). Older recordings wrote a number
-// (0 wedges, 1 hard, 2 none) and no falloff field when the falloff was off: both still read, so
-// those recordings replay as they ran.
+// <method> is a shadow-method name (penumbra/shadow/method.hpp) or a number (0 wedges, 1 hard,
+// 2 none); a missing <falloff> reads as 0. The writer always writes the name and the falloff.
 #pragma once
 
 #include "penumbra/core/error.hpp"

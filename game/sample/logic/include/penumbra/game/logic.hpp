@@ -1,9 +1,9 @@
 // The sample game's rules as plain functions over host-owned plain data, behind a table of C
-// function pointers, so the same code links statically today and can be built as a hot-reloaded
-// MODULE library without change: the host owns GameState (and the registry, GL and
-// assets); the logic keeps no state of its own, allocates nothing and holds no pointer into the
-// host between calls. Everything it needs from the world arrives through GameHost callbacks (the
-// shadow system's light visibility, the terrain height).
+// function pointers, so the same code links statically (the fallback) and builds as a
+// hot-reloaded MODULE library (runtime/module/README.md): the host owns GameState (and the
+// registry, GL and assets); the logic keeps no state of its own, allocates nothing and holds no
+// pointer into the host between calls. Everything it needs from the world arrives through
+// GameHost callbacks (the shadow system's light visibility, the terrain height).
 //
 // All structs are standard-layout, fixed-size and free of pointers except GameHost's, so a state
 // survives a reload of the code. Change any layout: bump PENUMBRA_GAME_LOGIC_ABI.
