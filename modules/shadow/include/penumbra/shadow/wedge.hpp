@@ -50,7 +50,8 @@ struct WedgeOptions {
     // stay infinite. The LI evaluation does not change (it never reads the hull).
     bool clip_hulls = true;
     glm::vec3 receivers_min{1.0f}, receivers_max{-1.0f};
-    // Wedges beyond this many are dropped (and counted); clamped to kMaxWedgesPerLight.
+    // Wedges per build_wedges output (one caster seen from one light) beyond this many are
+    // dropped (and counted); clamped to kMaxWedgesPerLight.
     size_t max_wedges = limits::kMaxWedgesPerLight;
 };
 
