@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -80,6 +81,43 @@ TEST_F(FramePipelineTest, RadiusScaleReachesEveryMethod) {
         EXPECT_LT(hard, 0.25 * soft) << name;
         std::printf("[ pipeline ] %-7s penumbra pixels: radius x1 %.3f, x0 %.4f\n", name, soft,
                     hard);
+    }
+}
+
+TEST_F(FramePipelineTest, FillSwitchesKeepTheLiLayers) {
+    // split_hard counts the quads by rasterization instead of per wedge fragment, and the gate
+    // skips fragments whose wedge cannot hold the scene point: the per-light LI is the same up to
+    // pixels where a quad's raster coverage and the analytic crossing test disagree (grazing
+    // views), and the mix up to the rounding of a quad's ±255/n apart from its wedge's correction.
+    ecs::Registry reg;
+    scene::instantiate(reg, test::make_test_scene({0.4f, 2, true}));
+    auto r = make_renderer(128, 96, test::content_dir() / "shaders", false);
+    ASSERT_TRUE(r);
+    pipeline::FramePipeline frame(*r);
+    frame.li().mode = shadow::LiMode::Both;
+    const auto view = camera(reg, 128, 96);
+    auto layers = [&](shadow::WedgePassOptions o) {
+        EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges}, {.wedge_pass = o}));
+        frame.run(reg, jobs_, view);
+        return std::vector{r->read_li(0), r->read_li(1), r->read_li(render::kMixLayer)};
+    };
+    const auto plain = layers({});
+    for (auto o : {shadow::WedgePassOptions{.split_hard = true},
+                   shadow::WedgePassOptions{.split_hard = true, .gate = true}}) {
+        const auto got = layers(o);
+        for (size_t l = 0; l < plain.size(); ++l) {
+            const bool mix = l == 2;
+            size_t off = 0, partial = 0;
+            for (size_t i = 0; i < plain[l].size(); ++i) {
+                const float d = std::abs(got[l][i] - plain[l][i]);
+                off += d > (mix ? 2.01f : 0.01f); // mix: 0.5 per quad, up to four crossed
+                partial += plain[l][i] > 2.0f && plain[l][i] < 253.0f;
+            }
+            EXPECT_GT(partial, 100u) << "layer " << l << ": no penumbra in view";
+            EXPECT_LE(off, plain[l].size() / 1000) << "layer " << l << " gate " << o.gate;
+            std::printf("[ pipeline ] split%s layer %zu: %zu of %zu pixels off\n",
+                        o.gate ? "+gate" : "", l, off, plain[l].size());
+        }
     }
 }
 

@@ -18,6 +18,7 @@ uniform float u_scale;      // 255 or 255/n
 uniform float u_mix_scale;  // 255/n into the second target (LiMode::Both; else unattached)
 uniform bool u_falloff;
 uniform bool u_round;       // the paper's integer LI buffer (round before adding)
+uniform bool u_correction_only; // the quads' pass counts the hard part (split_hard)
 
 flat in GpuWedge v_wedge;
 layout(location = 0) out float o_li;
@@ -27,7 +28,13 @@ void main() {
     float depth = texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r;
     if (depth <= 0.0) discard; // nothing drawn here (reversed-Z clear): no receiver
     vec3 p = world_from_depth(gl_FragCoord.xy, depth);
-    float c = pixel_contribution(v_wedge, u_camera_pos.xyz, p, u_falloff);
+    float c;
+    if (u_correction_only) {
+        if (!wedge_corrects(v_wedge, p)) discard; // outside the wedge: nothing to add
+        c = wedge_correction(v_wedge, p, u_falloff);
+    } else {
+        c = pixel_contribution(v_wedge, u_camera_pos.xyz, p, u_falloff);
+    }
     o_li = u_round ? round(u_scale * c) : u_scale * c;
     o_mix = u_round ? round(u_mix_scale * c) : u_mix_scale * c;
 }

@@ -136,6 +136,11 @@ int main(int argc, char** argv) {
     cli.add_flag("--window", opt.window, "open a window instead of rendering headless");
     cli.add_flag("!--no-progress", opt.progress, "no progress bar (it shows only on a terminal)");
     cli.add_flag("--falloff", opt.falloff, "use s' = 3s^2 - 2s^3");
+    cli.add_flag("--li-split", opt.li_split,
+                 "LI pass: the hard count from rasterized quads, the wedge shader the correction");
+    cli.add_flag("--li-gate", opt.li_gate,
+                 "LI pass: the wedge shader only where a hull can hold the scene point (implies "
+                 "--li-split)");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");
     cli.add_flag("--verbose", opt.verbose, "log debug messages too");
     cli.add_flag("--debug-wedges", opt.debug_wedges, "draw wedge hulls and silhouette edges");

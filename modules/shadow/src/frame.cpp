@@ -35,15 +35,26 @@ void reset_frame(FrameShadows& f, glm::vec3 eye) {
     f.indices.clear();
     f.lights.clear();
     f.volume_vertices.clear();
+    f.quad_vertices.clear();
     f.silhouette_lines.clear();
     f.eye = eye;
 }
 
-// Appends one light's GPU wedges, volumes and silhouette lines; sums its stats into `range`.
+// The quad of an edge wedge a -> b seen from light c: (b, a, a∞, b∞), the winding
+// append_shadow_volume gives its side quads (counter-clockwise from outside).
+void append_quad(const Wedge& w, glm::vec3 c, std::vector<glm::vec4>& out) {
+    const glm::vec4 a(w.a, 1.0f), b(w.b, 1.0f);
+    const glm::vec4 a_far(w.a - c, 0.0f), b_far(w.b - c, 0.0f);
+    out.insert(out.end(), {b, a, a_far, b, a_far, b_far});
+}
+
+// Appends one light's GPU wedges, volumes, quads and silhouette lines; sums its stats into
+// `range`.
 void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRange& range,
                         ShadowTimings& t) {
     range.wedge_first = uint32_t(f.wedges.size());
     range.volume_first = uint32_t(f.volume_vertices.size());
+    range.quad_first = uint32_t(f.quad_vertices.size());
     int caps = 0;
     for (const CasterShadow& cs : light.casters) {
         f.volume_vertices.insert(f.volume_vertices.end(), cs.volume.begin(), cs.volume.end());
@@ -54,8 +65,12 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
         caps += cs.eye_caps;
         f.wedges.insert(f.wedges.end(), cs.wedges.gpu_wedges.begin(), cs.wedges.gpu_wedges.end());
         for (const Wedge& wd : cs.wedges.wedges)
-            if (wd.kind == WedgeKind::Edge) f.silhouette_lines.insert(f.silhouette_lines.end(), {wd.a, wd.b});
+            if (wd.kind == WedgeKind::Edge) {
+                f.silhouette_lines.insert(f.silhouette_lines.end(), {wd.a, wd.b});
+                append_quad(wd, light.light.centre, f.quad_vertices);
+            }
     }
+    range.quad_count = uint32_t(f.quad_vertices.size()) - range.quad_first;
     range.wedge_count = uint32_t(f.wedges.size()) - range.wedge_first;
     range.volume_count = uint32_t(f.volume_vertices.size()) - range.volume_first;
     // The clear value: the camera's hard shadow-volume count (li_eval.hpp); each pixel adds its

@@ -13,35 +13,77 @@ render::VisibilityMode WedgeLiPass::mode() const {
                                                      : render::VisibilityMode::PerLight;
 }
 
-Status WedgeLiPass::ensure_program(gpu::ShaderLibrary& shaders) {
+Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     if (program_.valid()) return {};
     auto p = shaders.load("wedge_li", {"shadow/wedge.vert", "shadow/wedge_li.frag"});
     if (!p) return p.error();
-    program_ = *p;
+    auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
+    if (!q) return q.error();
+    auto g = shaders.load("shadow_volume", {"shadow/volume.vert", "shadow/volume.frag"});
+    if (!g) return g.error();
+    program_ = *p, quad_program_ = *q, gate_program_ = *g;
     return {};
 }
 
+namespace {
+
+void draw_indices(uint32_t first, uint32_t count) {
+    glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(size_t(first) * sizeof(uint32_t)));
+}
+
+} // namespace
+
 void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                              float mix_scale) {
+    const bool split = options_.split_hard, gate = split && options_.gate;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER); // reversed-Z: GREATER is nearer
+    if (split && r.quad_count) {
+        // The hard count: every quad in front of the scene point, -k into the volume, +k out.
+        const gpu::Program& qp = ctx.shaders.get(quad_program_);
+        qp.use();
+        qp.set("u_scale", scale);
+        qp.set("u_mix_scale", mix_scale);
+        glDisable(GL_CULL_FACE);
+        quad_vao_.bind();
+        glDrawArrays(GL_TRIANGLES, GLint(r.quad_first), GLsizei(r.quad_count));
+        vao_.bind();
+    }
+    if (gate && r.far_count) {
+        // Mark where a hull's back face lies behind the scene point (its depth test fails).
+        ctx.shaders.get(gate_program_).use();
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glStencilMask(0xFF);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_ALWAYS, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_REPLACE, GL_KEEP);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        draw_indices(r.far_first, r.far_count);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glStencilFunc(GL_EQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
     const gpu::Program& prog = ctx.shaders.get(program_);
+    prog.use();
     prog.set("u_scale", scale);
     prog.set("u_mix_scale", mix_scale);
+    prog.set("u_correction_only", split);
     if (r.far_count) {
-        // Front faces against the pre-pass depth (reversed-Z: GREATER is nearer).
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
+        // Front faces against the pre-pass depth.
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
-        glDrawElements(GL_TRIANGLES, GLsizei(r.far_count), GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(size_t(r.far_first) * sizeof(uint32_t)));
+        draw_indices(r.far_first, r.far_count);
     }
+    glDisable(GL_STENCIL_TEST);
     if (r.near_count) {
         // Back faces, no depth test: one fragment per pixel whose ray leaves the hull.
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
-        glDrawElements(GL_TRIANGLES, GLsizei(r.near_count), GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(size_t(r.near_first) * sizeof(uint32_t)));
+        draw_indices(r.near_first, r.near_count);
     }
 }
 
@@ -60,6 +102,14 @@ void WedgeLiPass::upload() {
     if (!f.indices.empty()) {
         new_store |= indices_.ensure_capacity(f.indices.size() * sizeof(uint32_t));
         indices_.update(0, std::span<const uint32_t>(f.indices));
+    }
+    if (!f.quad_vertices.empty() && options_.split_hard) {
+        if (quads_.ensure_capacity(f.quad_vertices.size() * sizeof(glm::vec4)) || !quad_vao_) {
+            quad_vao_ = gpu::VertexArray::create();
+            quad_vao_.attribute(0, 0, 4, GL_FLOAT);
+            quad_vao_.vertex_buffer(0, quads_, 0, sizeof(glm::vec4));
+        }
+        quads_.update(0, std::span<const glm::vec4>(f.quad_vertices));
     }
     if (!vao_ || new_store) {
         vao_ = gpu::VertexArray::create();
@@ -139,7 +189,7 @@ void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
 
 void WedgeLiPass::execute(render::FrameContext& ctx) {
     if (program_failed_) return;
-    if (auto s = ensure_program(ctx.shaders); !s) {
+    if (auto s = ensure_programs(ctx.shaders); !s) {
         log::error("shadow", "{}", s.error().message);
         program_failed_ = true;
         return;

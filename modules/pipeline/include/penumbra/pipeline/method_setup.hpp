@@ -10,6 +10,7 @@
 #include "penumbra/shadow/method.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
 #include "penumbra/shadow/shadow_system.hpp"
+#include "penumbra/shadow/wedge_pass.hpp"
 
 #include <memory>
 
@@ -18,7 +19,8 @@ namespace penumbra::pipeline {
 // Per-tool knobs of the passes. The LI mode is not here: every pass writes the layers
 // ShadowSystem::li().mode asks for, so all methods fill the same layers.
 struct MethodOptions {
-    shadow::PcssOptions pcss = {}; // pcss's parameters (li_mode replaced by li().mode)
+    shadow::PcssOptions pcss = {};          // pcss's parameters (li_mode replaced by li().mode)
+    shadow::WedgePassOptions wedge_pass = {}; // the wedges' fill switches
     bool lit_li = false; // none: still fill every LI layer with 255 (LI dumps read "fully lit")
 };
 

@@ -108,6 +108,7 @@ struct LightShadowRange {
     uint32_t far_first = 0, far_count = 0;       // indices: hulls rasterized front faces, z-tested
     uint32_t near_first = 0, near_count = 0;     // indices: hulls near the camera, back faces
     uint32_t volume_first = 0, volume_count = 0; // hard shadow volume triangles (z-fail, capped)
+    uint32_t quad_first = 0, quad_count = 0;     // the edge wedges' quads, vertices (6 per quad)
     float eye_li = 1.0f; // LI at the camera (unclamped), the LI buffer's clear value
     WedgeStats stats;
     uint32_t silhouette_edges = 0;
@@ -124,6 +125,10 @@ struct FrameShadows {
     // Hard shadow volumes: silhouette quads extruded to infinity (w = 0) plus both caps, wound
     // counter-clockwise seen from outside the volume (Everitt & Kilgard z-fail).
     std::vector<glm::vec4> volume_vertices;
+    // Every edge wedge's hard shadow-volume quad (its edge extruded away from the light to
+    // infinity, w = 0), two triangles wound counter-clockwise seen from outside the volume: the
+    // LI pass can count the hard part by rasterizing them (WedgePassOptions::split_hard).
+    std::vector<glm::vec4> quad_vertices;
     std::vector<glm::vec3> silhouette_lines; // 2 points per silhouette edge (debug view)
     glm::vec3 eye{0.0f};
 };

@@ -18,9 +18,16 @@
 
 namespace penumbra::shadow {
 
+// Fill switches of the LI pass (README "Fill"). Neither changes what a pixel adds up to beyond
+// float rounding; both change how much of the heavy shader runs.
 struct WedgePassOptions {
-    bool wireframe =
-        false; // debug view: draw hulls as lines into the LI buffer (visualises wedges)
+    // The hard part apart: the quads' crossings counted by rasterizing FrameShadows'
+    // quad_vertices with a constant shader (±k, z-pass against the scene, depth clamp), the wedge
+    // shader adding only the correction s − h, which is 0 (discarded) outside its wedge.
+    bool split_hard = false;
+    // With split_hard: the wedge shader runs only where a hull's back face lies behind the scene
+    // point (marked in the stencil by a trivial pass), §5's depth-bounds culling in stencil form.
+    bool gate = false;
 };
 
 class WedgeLiPass : public render::VisibilityPass {
@@ -31,9 +38,10 @@ public:
     render::VisibilityMode mode() const override;
     void execute(render::FrameContext& ctx) override;
     double upload_ms() const { return upload_ms_; }
+    WedgePassOptions& options() { return options_; }
 
 private:
-    Status ensure_program(gpu::ShaderLibrary& shaders);
+    Status ensure_programs(gpu::ShaderLibrary& shaders);
     void upload();                               // the frame's wedges, hull vertices, indices
     void copy_depth(render::FrameContext& ctx);  // the depth the fragment shader samples
     void draw_layers(render::FrameContext& ctx); // per light, mix or both, as li_.mode asks
@@ -42,10 +50,11 @@ private:
 
     const FrameShadows& frame_;
     const LiSettings& li_;
-    gpu::ProgramHandle program_;
+    gpu::ProgramHandle program_, quad_program_, gate_program_;
+    WedgePassOptions options_;
     bool program_failed_ = false;
-    gpu::Buffer wedges_, vertices_, indices_;
-    gpu::VertexArray vao_;
+    gpu::Buffer wedges_, vertices_, indices_, quads_;
+    gpu::VertexArray vao_, quad_vao_;
     gpu::Texture depth_copy_;
     gpu::Framebuffer copy_fbo_;
     std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
