@@ -30,7 +30,14 @@ function(penumbra_test name)
   gtest_discover_tests(test_${name}
     WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${name};${ARG_LABELS}" TIMEOUT 300)
+    TEST_LIST test_${name}_TESTS)
+  # Labels and timeout from a file ctest reads after the discovered tests: passed through
+  # gtest_discover_tests' PROPERTIES, the label list spills into further key/value pairs (every
+  # label but the first lost, TIMEOUT taken for a value and never set).
+  set(_props "${CMAKE_CURRENT_BINARY_DIR}/test_${name}_properties.cmake")
+  file(WRITE "${_props}" "if(test_${name}_TESTS)\n  set_tests_properties(\${test_${name}_TESTS} "
+                         "PROPERTIES LABELS \"${name};${ARG_LABELS}\" TIMEOUT 300)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_props}")
 endfunction()
 
 # penumbra_benchmark(NAME SOURCES ... [DEPS ...]): a Google Benchmark binary, bench_<name>.

@@ -1,5 +1,6 @@
 # One test binary per module, mirroring the tree. Shared helpers live in tests/testing.
-add_library(penumbra_testing STATIC testing/test_main.cpp testing/paths.cpp testing/golden.cpp)
+add_library(penumbra_testing STATIC testing/test_main.cpp testing/paths.cpp testing/golden.cpp
+            testing/requirement.cpp)
 target_include_directories(penumbra_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(penumbra_testing PUBLIC penumbra_options penumbra::core GTest::gtest)
 target_compile_definitions(penumbra_testing PRIVATE

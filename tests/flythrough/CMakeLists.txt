@@ -19,7 +19,8 @@ add_test(NAME Soak.ShortRunWithShaderReloads
   COMMAND penumbra-soak --frames 300 --block 100 --reload-every 50 --size 96 --no-time-check)
 set_tests_properties(Soak.ShortRunWithShaderReloads PROPERTIES LABELS "gl;flythrough" TIMEOUT 300)
 
-# Shader hot reload in the window (exit code 77 = skipped: no xvfb-run or xdotool).
+# Shader hot reload in the window (exit code 77 = skipped: no xvfb-run or xdotool; in CI that
+# fails instead).
 add_test(NAME FlythroughXvfb.shader_reload_in_window
   COMMAND bash "${CMAKE_SOURCE_DIR}/tests/testing/xvfb_reload.sh" flythrough
           "$<TARGET_FILE:penumbra-flythrough>" "${CMAKE_SOURCE_DIR}/content"

@@ -4,12 +4,14 @@
 #include "session.hpp"
 
 #include "testing/paths.hpp"
+#include "testing/requirement.hpp"
 
 #include "penumbra/core/file.hpp"
 #include "penumbra/core/image.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -47,9 +49,7 @@ protected:
         delete session_;
         session_ = nullptr;
     }
-    void SetUp() override {
-        if (!session_) GTEST_SKIP() << "no GL context: " << error_;
-    }
+    void SetUp() override { PENUMBRA_REQUIRE(session_, "a headless GL context", error_); }
     static RunSpec spec(const char* method) {
         RunSpec s;
         s.label = "procedural";
@@ -155,14 +155,71 @@ TEST_F(FlythroughSession, DumpLiWorksForMethodNone) {
     EXPECT_GT(hit, 0u);
 }
 
-TEST_F(FlythroughSession, UnavailableMethodsSayUnsupported) {
-    for (const char* m : {"hh:16", "pcss"}) {
-        RunSpec s = spec(m);
-        s.frames = 1;
+// Every method the parser knows (methods.hpp) runs through a short session, renders its frames
+// and leaves an LI that fits it (--dump-li after the last frame, over the receiver pixels): none
+// is lit everywhere; every other method has lit and umbra pixels, and about as much of the view
+// below half lit as the reference (hh) has; the soft methods have a penumbra between, the hard
+// volumes next to none. Measured at 96x96: about 90 % lit, 4-8 % umbra, 3-4 % penumbra.
+TEST_F(FlythroughSession, EveryMethodRendersFramesAndASensibleLi) {
+    struct Case {
+        const char* name;
+        bool shadows, soft;
+    };
+    const Case cases[] = {{"hh:16", true, true},          {"wedges", true, true},
+                          {"wedges:falloff", true, true}, {"hard", true, false},
+                          {"pcss", true, true},           {"none", false, false}};
+    const fs::path dir = test::scratch_dir();
+    double reference_dark = -1.0; // hh's share of receiver pixels below half lit
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        // The generated default scene from its own camera, with its own lights (the test
+        // path's bounds-space radius would make the light larger than the casters).
+        RunSpec s = spec(c.name);
+        s.procedural_triangles = 0;
+        s.scene = fs::path(PENUMBRA_GENERATED_CONTENT_DIR) / "default.gltf";
+        s.path.reset();
+        s.width = s.height = 96;
+        s.frames = 2;
+        std::string sub = c.name;
+        std::replace(sub.begin(), sub.end(), ':', '_');
+        s.dump_li = dir / sub;
         auto r = session_->run(s);
-        if (!r) {
-            EXPECT_EQ(r.error().code, Errc::Unsupported) << r.error().message;
+        ASSERT_TRUE(r) << r.error().message;
+        EXPECT_EQ(r->method, c.name);
+        ASSERT_EQ(r->frames.size(), 2u);
+        for (const auto& f : r->frames)
+            EXPECT_GT(f.frame_ms, 0.0);
+        auto mask = read_png(s.dump_li / "mask.png", 1);
+        auto li = read_png16_gray(s.dump_li / "light0.png");
+        ASSERT_TRUE(mask && li);
+        size_t receivers = 0, lit = 0, dark = 0, between = 0, below_half = 0;
+        for (size_t i = 0; i < mask->pixels.size(); ++i) {
+            if (!mask->pixels[i]) continue;
+            ++receivers;
+            const double v = li->pixels[i] / 65535.0;
+            lit += v > 0.99;
+            dark += v < 0.01;
+            between += v >= 0.01 && v <= 0.99;
+            below_half += v < 0.5;
         }
+        const double n = double(receivers);
+        std::printf("[ methods ] %-15s %zu receiver px: lit %.3f, umbra %.3f, between %.3f\n",
+                    c.name, receivers, lit / n, dark / n, between / n);
+        ASSERT_GT(receivers, 1000u);
+        if (!c.shadows) {
+            EXPECT_EQ(lit, receivers);
+            continue;
+        }
+        EXPECT_GT(lit / n, 0.5);
+        EXPECT_GT(dark / n, 0.02);
+        if (c.soft)
+            EXPECT_GT(between / n, 0.01);
+        else
+            EXPECT_LT(between / n, 0.005);
+        if (reference_dark < 0.0)
+            reference_dark = below_half / n;
+        else
+            EXPECT_NEAR(below_half / n, reference_dark, 0.5 * reference_dark);
     }
 }
 

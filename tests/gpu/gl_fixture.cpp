@@ -1,6 +1,7 @@
 #include "gpu/gl_fixture.hpp"
 
 #include "penumbra/core/log.hpp"
+#include "testing/requirement.hpp"
 
 #include <memory>
 
@@ -53,7 +54,7 @@ const std::string& gl_unavailable_reason() {
 }
 
 void GlTest::SetUp() {
-    if (!gl_context()) GTEST_SKIP() << "no headless GL context: " << gl_unavailable_reason();
+    PENUMBRA_REQUIRE(gl_context(), "a headless GL context", gl_unavailable_reason());
     active_ = true;
     errors_before_ = gpu::debug_error_count();
 }

@@ -1,10 +1,14 @@
-// PassTimer: both modes give labelled figures, the timer-query ring reads frames `latency`
+// PassTimer: both modes give labelled figures that measure the pass (a sleep reads at least its
+// length, a pass that draws more than nothing), the timer-query ring reads frames `latency`
 // later without waiting, medians cover the history.
 #include "gpu/gl_fixture.hpp"
 #include "penumbra/core/check.hpp"
 #include "penumbra/gpu/framebuffer.hpp"
 #include "penumbra/gpu/pass_timer.hpp"
 #include "penumbra/gpu/texture.hpp"
+
+#include <chrono>
+#include <thread>
 
 namespace penumbra::gpu {
 namespace {
@@ -13,7 +17,7 @@ class GpuPassTimer : public test::GlTest {
 protected:
     void SetUp() override {
         test::GlTest::SetUp();
-        if (IsSkipped()) return;
+        if (!gl_ready()) return;
         color_ = Texture::create_2d(GL_RGBA8, 256, 256);
         fb_ = Framebuffer::create();
         fb_.attach_color(0, color_);
@@ -46,16 +50,30 @@ TEST_F(GpuPassTimer, FinishModeIsImmediateAndLabelled) {
     EXPECT_EQ(times[1].name, "shade");
     for (const PassTime& p : times) {
         EXPECT_EQ(p.source, "glFinish-wall");
-        EXPECT_GE(p.ms, 0.0);
+        EXPECT_GT(p.ms, 0.0); // clears, then glFinish: never free
         EXPECT_EQ(p.samples, 1);
     }
     for (int i = 0; i < 4; ++i)
         frame(t);
     EXPECT_EQ(t.frames_completed(), 5u);
     ASSERT_TRUE(t.median_ms("shade"));
-    EXPECT_GE(*t.median_ms("shade"), 0.0);
+    EXPECT_GT(*t.median_ms("shade"), 0.0);
     EXPECT_EQ(t.latest()[1].samples, 5);
     EXPECT_FALSE(t.median_ms("absent"));
+}
+
+// The wall clock between the pass's two glFinish calls: a pass that sleeps reads at least the
+// sleep (and not a unit off: well under a second).
+TEST_F(GpuPassTimer, FinishModeReadsAtLeastTheTimeThePassTook) {
+    PassTimer t(TimingMode::Finish);
+    t.begin("sleep");
+    work(1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    t.end();
+    t.end_frame();
+    ASSERT_EQ(t.latest().size(), 1u);
+    EXPECT_GE(t.latest()[0].ms, 20.0);
+    EXPECT_LT(t.latest()[0].ms, 1000.0);
 }
 
 TEST_F(GpuPassTimer, TimerQueryModeReadsLatencyFramesLater) {
@@ -74,7 +92,7 @@ TEST_F(GpuPassTimer, TimerQueryModeReadsLatencyFramesLater) {
     ASSERT_EQ(times.size(), 2u);
     EXPECT_EQ(times[0].name, "depth");
     EXPECT_EQ(times[0].source, "timer-query");
-    EXPECT_GE(times[0].ms, 0.0);
+    EXPECT_GT(times[0].ms, 0.0); // the pass clears a 256² target twice
     EXPECT_EQ(t.frames_completed(), 1u);
     for (int i = 0; i < 10; ++i) {
         frame(t);

@@ -35,7 +35,7 @@ class ShaderLib : public test::GlTest {
 protected:
     void SetUp() override {
         test::GlTest::SetUp();
-        if (IsSkipped()) return;
+        if (!gl_ready()) return;
         dir_ = test::scratch_dir();
         write("fullscreen.vert", kFullscreenVs);
         write("color.glsl", "#pragma once\nconst vec4 RED = vec4(1, 0, 0, 1);\n"

@@ -6,6 +6,7 @@
 
 #include "penumbra/app/app.hpp"
 #include "penumbra/core/clock.hpp"
+#include "testing/requirement.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -24,7 +25,8 @@ TEST(AppReload, SwapUnderARunningHeadlessApp) {
     desc.fixed_frame_time = true;
     desc.workers = 1;
     auto created = app::App::create(desc);
-    if (!created) GTEST_SKIP() << "no headless GL context: " << created.error().message;
+    PENUMBRA_REQUIRE(created, "a headless GL context",
+                     created ? std::string() : created.error().message);
     app::App& app = **created;
 
     const fs::path dir = scratch_dir();

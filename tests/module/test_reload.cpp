@@ -5,6 +5,7 @@
 #include "penumbra/core/log.hpp"
 #include "penumbra/module/library.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -53,8 +54,12 @@ TEST_F(ModuleTest, SwapKeepsStateAndChangesBehaviour) {
     ASSERT_EQ(state->counter, 10);
     const fs::path v1_copy = host->reloader().current_copy();
 
+    const auto written = std::chrono::system_clock::now();
     install_module(test_module("test_module_v2"), watched);
     ASSERT_TRUE(step_until(UpdateResult::Loaded)) << "the watcher never reported the new build";
+    const double waited =
+        std::chrono::duration<double, std::milli>(std::chrono::system_clock::now() - written)
+            .count();
     // The step that reported Loaded already ran version 2 once, on the state version 1 left.
     EXPECT_EQ(before.version, 1);
     EXPECT_EQ(state->version, 2);
@@ -74,7 +79,12 @@ TEST_F(ModuleTest, SwapKeepsStateAndChangesBehaviour) {
     EXPECT_FALSE(module::is_mapped(v1_copy));
     EXPECT_FALSE(fs::exists(v1_copy));
     EXPECT_EQ(host->reloader().stats().still_mapped, 0u);
-    EXPECT_GE(host->reloader().stats().last_latency_ms, 0.0);
+    // Latency runs from the file's mtime to the new code's first call: at least the watcher's
+    // debounce (10 ms, make_host), at most what this test waited for the load, plus a tick of the
+    // kernel's coarse file clock (mtime may lag the write by up to one, 4 ms at HZ=250).
+    EXPECT_GE(host->reloader().stats().last_latency_ms, 10.0);
+    EXPECT_LE(host->reloader().stats().last_latency_ms, waited + 10.0);
+    EXPECT_EQ(host->reloader().stats().latency_version, 2u);
 }
 
 TEST_F(ModuleTest, SameBytesAreNotReloaded) {

@@ -1,7 +1,9 @@
-// Contexts: headless EGL (skips with the reason when EGL is missing), errors for impossible
-// requests, and a real GLFW window in a child process under xvfb-run when that exists.
+// Contexts: headless EGL (skips with the reason when EGL is missing, fails in CI), errors for
+// impossible requests, and a real GLFW window in a child process under xvfb-run (skipped
+// without it, failed in CI: testing/requirement.hpp).
 #include "penumbra/platform/context.hpp"
 #include "penumbra/platform/glfw.hpp"
+#include "testing/requirement.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +33,7 @@ std::unique_ptr<Context> headless_or_skip_reason(std::string& reason, int w = 32
 #define REQUIRE_HEADLESS(var, ...)                                                                 \
     std::string skip_reason_;                                                                      \
     auto var = headless_or_skip_reason(skip_reason_, ##__VA_ARGS__);                               \
-    if (!var) GTEST_SKIP() << "no headless EGL context: " << skip_reason_
+    PENUMBRA_REQUIRE(var, "a headless GL context", skip_reason_)
 
 TEST(PlatformContext, HeadlessIsGl45Core) {
     REQUIRE_HEADLESS(ctx, 320, 200);
@@ -152,8 +154,8 @@ TEST(PlatformWindowChild, DISABLED_WindowUnderXvfb) {
 }
 
 TEST(PlatformContext, WindowUnderXvfbChildProcess) {
-    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
-        GTEST_SKIP() << "xvfb-run not installed";
+    PENUMBRA_REQUIRE(std::system("command -v xvfb-run >/dev/null 2>&1") == 0, "xvfb-run",
+                     "not installed");
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     // Under ASan the X/GLX driver stack leaks a few strdup'd strings from a module it dlcloses
     // (so LSan can neither name nor suppress them); leak checking is off in this child only.

@@ -1,7 +1,6 @@
 #include "gpu/gl_fixture.hpp"
 #include "scene_fixture.hpp"
 
-#include "penumbra/core/clock.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/ecs/registry.hpp"
 #include "penumbra/render/renderer.hpp"
@@ -14,8 +13,6 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
-
-#include <algorithm>
 
 using namespace penumbra;
 
@@ -111,27 +108,6 @@ TEST_F(RendererTest, MissingShaderDirIsAnErrorNamingTheFile) {
     auto r = render::Renderer::create(o);
     ASSERT_FALSE(r);
     EXPECT_NE(r.error().message.find("mesh.vert"), std::string::npos) << r.error().message;
-}
-
-TEST_F(RendererTest, GoldenSceneFrameTime) {
-    // Reports (does not assert) the golden scene's frame time, for the closing note.
-    ecs::Registry reg;
-    scene::instantiate(reg, test::make_test_scene());
-    auto r = make(512, 512);
-    ASSERT_TRUE(r);
-    auto view = camera(reg, 512, 512);
-    r->render(reg, view);
-    (void)r->read_color();
-    std::vector<double> ms;
-    for (int i = 0; i < 10; ++i) {
-        Stopwatch sw;
-        r->render(reg, view);
-        glFinish();
-        ms.push_back(sw.elapsed_ms());
-    }
-    std::sort(ms.begin(), ms.end());
-    std::printf("golden scene 512x512 frame (glFinish wall, %s): median %.2f ms\n",
-                ctx().renderer_string().c_str(), ms[ms.size() / 2]);
 }
 
 // content/shaders/frame.glsl mirrors frame_uniforms.hpp by hand: its constants must be the C++

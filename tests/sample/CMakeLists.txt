@@ -10,7 +10,7 @@ target_compile_definitions(test_game PRIVATE
   PENUMBRA_GAME_CONTENT="${_content_dir}")
 add_dependencies(test_game penumbra-game)
 
-# Exit code 77 = skipped (no xvfb-run or xdotool).
+# Exit code 77 = skipped (no xvfb-run or xdotool; in CI that fails instead).
 add_test(NAME GameXvfb.drive_window
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_drive.sh" "$<TARGET_FILE:penumbra-game>"
           "${CMAKE_CURRENT_BINARY_DIR}/xvfb")

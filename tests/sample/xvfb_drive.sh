@@ -2,12 +2,16 @@
 # Drives the real penumbra-game window under Xvfb: holds W for a second and a half with xdotool
 # (XTEST events into the focused window, as a person's key presses), then stops the game with
 # SIGTERM and checks from its --state-out file that the character moved away from the start.
-# Exits 77 (ctest: skipped) when xvfb-run or xdotool is missing.
+# Exits 77 (ctest: skipped) when xvfb-run or xdotool is missing, 1 in CI (CI set).
 # Usage: xvfb_drive.sh PENUMBRA_GAME OUT_DIR
 set -u
 exe=$1
 dir=$2
 if ! command -v xvfb-run >/dev/null || ! command -v xdotool >/dev/null; then
+  if [[ -n ${CI:-} ]]; then # bootstrap installs both: in CI their absence is a broken setup
+    echo "xvfb_drive: CI is set and xvfb-run or xdotool is not installed: failing" >&2
+    exit 1
+  fi
   echo "xvfb_drive: xvfb-run or xdotool not installed: skipping"
   exit 77
 fi

@@ -1,11 +1,13 @@
-// Robustness: randomized and degenerate input must give finite wedges and hulls, and
-// visibilities that are finite and inside [0, 1]: zero-area triangles, collinear silhouette
-// edges, edges along the light direction, a light inside a caster, a light larger than (or
-// containing) the caster, a light at a vertex, open random soups, non-finite deformed positions.
+// Robustness: randomized and degenerate input must give finite wedges and hulls, and an
+// unclamped LI that is finite and within what its terms allow, which the clamp then brings into
+// [0, 1]: zero-area triangles, collinear silhouette edges, edges along the light direction, a
+// light inside a caster, a light larger than (or containing) the caster, a light at a vertex,
+// open random soups, non-finite deformed positions.
 #include "helpers.hpp"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace penumbra::shadow::test {
@@ -15,8 +17,9 @@ bool finite4(glm::vec4 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
+// `outside` (when given) counts the points whose LI was outside [0, 1] before the clamp.
 void expect_sane(const char* name, const std::vector<const Caster*>& cs, const ShadowLight& light,
-                 uint64_t seed) {
+                 uint64_t seed, int* outside = nullptr) {
     LightRun run;
     run.run(cs, light);
     for (const GpuWedge& w : run.gpu()) {
@@ -26,18 +29,42 @@ void expect_sane(const char* name, const std::vector<const Caster*>& cs, const S
     }
     for (const GpuWedgeVertex& v : run.wedges.hull_vertices)
         ASSERT_TRUE(finite4(v.position)) << name;
+    const auto& g = run.gpu();
+    const glm::vec3 e = light.centre + glm::vec3(0, 0, 0.01f);
     Rng rng(seed);
     for (int i = 0; i < 300; ++i) {
-        glm::vec3 p = light.centre + rng.in_box(glm::vec3(-6), glm::vec3(6));
-        float li = run.li_from_light(p);
-        float vis = point_visibility(run.out, run.casters, p, i % 2 == 0);
-        ASSERT_TRUE(std::isfinite(li)) << name;
-        ASSERT_GE(vis, 0.0f) << name;
-        ASSERT_LE(vis, 1.0f) << name;
-        const auto& g = run.gpu();
-        float pixel = li::segment_visibility(g.data(), uint32_t(g.size()), 1.0f,
-                                             light.centre + glm::vec3(0, 0, 0.01f), p, false);
-        ASSERT_TRUE(std::isfinite(pixel) && pixel >= 0.0f && pixel <= 1.0f) << name;
+        const glm::vec3 p = light.centre + rng.in_box(glm::vec3(-6), glm::vec3(6));
+        const bool falloff = i % 2 == 0;
+        SCOPED_TRACE(testing::Message() << name << ", point " << i);
+        // LI(p) = 1 - caps + sum of the wedges' corrections s - h (li_eval.hpp), with s in
+        // [0, 1] and h in {0, 1}: a wedge on the lit side of its quad (h = 1) can take at most
+        // 1 off, one on the shadow side (h = 0) add at most 1, the rest add nothing.
+        const int caps = cap_crossings(run.out, run.casters, light.centre, p);
+        int lit_side = 0, shadow_side = 0;
+        for (const GpuWedge& w : g)
+            if (li::wedge_corrects(w, p)) ++(li::quad_side(w, p) > 0.0f ? lit_side : shadow_side);
+        const float hard = 1.0f - float(caps);
+        const float slack = 1e-5f * float(1 + lit_side + shadow_side); // float sums
+        const float li = eye_visibility(run.out, run.casters, p, falloff);
+        ASSERT_TRUE(std::isfinite(li));
+        ASSERT_GE(li, hard - float(lit_side) - slack) << caps << " caps, " << lit_side << " lit";
+        ASSERT_LE(li, hard + float(shadow_side) + slack)
+            << caps << " caps, " << shadow_side << " shadowed";
+        if (outside) *outside += li < 0.0f || li > 1.0f;
+        // The game's query is exactly that value clamped.
+        EXPECT_EQ(point_visibility(run.out, run.casters, p, falloff), std::clamp(li, 0.0f, 1.0f));
+        // One pixel of the LI pass (camera near the light centre, clear value 1), unclamped:
+        // each wedge adds its quad crossing (-1, 0 or 1) and its correction (at most 1 off 0).
+        float pixel = 1.0f, reach = 0.0f;
+        for (const GpuWedge& w : g) {
+            pixel += li::pixel_contribution(w, e, p, falloff);
+            reach +=
+                std::abs(li::quad_crossing(w, e, p)) + (li::wedge_corrects(w, p) ? 1.0f : 0.0f);
+        }
+        ASSERT_TRUE(std::isfinite(pixel));
+        ASSERT_LE(std::abs(pixel - 1.0f), reach + 1e-5f * (1.0f + reach));
+        EXPECT_EQ(li::segment_visibility(g.data(), uint32_t(g.size()), 1.0f, e, p, falloff),
+                  std::clamp(pixel, 0.0f, 1.0f));
     }
 }
 
@@ -52,8 +79,10 @@ TEST(ShadowDegenerate, ZeroAreaTrianglesAndDuplicates) {
     m.indices.insert(m.indices.end(), {m.indices[0], m.indices[1], m.indices[2]});
     Caster c(m);
     EXPECT_GE(c.adjacency.stats.degenerate_triangles, 2u);
+    int outside = 0;
     for (float r : {0.0f, 0.3f, 2.0f})
-        expect_sane("zero-area", {&c}, ShadowLight{{0.3f, 0.2f, 4.0f}, r}, 1);
+        expect_sane("zero-area", {&c}, ShadowLight{{0.3f, 0.2f, 4.0f}, r}, 1, &outside);
+    EXPECT_GT(outside, 0); // behind the doubled cap LI is -1: only the clamp makes it 0
 }
 
 TEST(ShadowDegenerate, CollinearSilhouetteEdges) {
@@ -93,6 +122,7 @@ TEST(ShadowDegenerate, LightInsideOrLargerThanTheCaster) {
 }
 
 TEST(ShadowDegenerate, RandomOpenSoups) {
+    int outside = 0;
     for (uint64_t seed = 1; seed <= 6; ++seed) {
         Rng rng(seed);
         TestMesh soup;
@@ -105,8 +135,9 @@ TEST(ShadowDegenerate, RandomOpenSoups) {
             p = glm::round(p * 3.0f) / 3.0f; // shared, collapsed
         Caster c(soup);
         expect_sane("soup", {&c}, ShadowLight{rng.on_sphere() * 5.0f, rng.uniform(0.0f, 2.0f)},
-                    seed);
+                    seed, &outside);
     }
+    EXPECT_GT(outside, 0); // overlapping shadows take LI below 0 before the clamp
 }
 
 TEST(ShadowDegenerate, NonFiniteDeformedPositionsAreDroppedNotPropagated) {
@@ -120,8 +151,8 @@ TEST(ShadowDegenerate, NonFiniteDeformedPositionsAreDroppedNotPropagated) {
     PairScratch scratch;
     CasterShadow out;
     BuildSettings opt;
-    PairShadowJob job{&caster, &planes, ShadowLight{{0, 0, 5}, 0.5f}, glm::vec3(0.0f),
-                      &opt,    &scratch, &out};
+    PairShadowJob job{&caster,  &planes, ShadowLight{{0, 0, 5}, 0.5f}, glm::vec3(0.0f), &opt,
+                      &scratch, &out};
     run_pair_shadow_job(job);
     // A triangle with a non-finite corner has a non-finite plane, never faces the light, and so
     // never reaches the silhouette: the rest of the mesh still casts, with finite wedges.

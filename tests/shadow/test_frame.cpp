@@ -90,6 +90,11 @@ TEST(ShadowFrame, ParallelPairsMatchTheInlineRun) {
     EXPECT_EQ(volume, a.merged.volume_vertices.size());
     EXPECT_EQ(triangles * 3, a.merged.indices.size());
     EXPECT_EQ(a.timings.wedges, wedges);
+    // Every stage was timed (four lights, three casters: each stage does real work).
+    for (double ms : {a.timings.planes_ms, a.timings.silhouette_ms, a.timings.wedge_ms,
+                      a.timings.merge_ms, a.timings.wall_ms})
+        EXPECT_GT(ms, 0.0);
+    EXPECT_GE(a.timings.wall_ms, a.timings.planes_ms + a.timings.merge_ms);
     // Every hull vertex names a wedge of its own light.
     for (const LightShadowRange& r : a.merged.lights)
         for (uint32_t i = r.far_first; i < r.near_first + r.near_count; ++i) {

@@ -5,17 +5,28 @@
 // render fixture (ground, box, sphere) changed per case: camera inside an umbra and inside a
 // penumbra (the near plane crosses wedges there), a light inside a caster, open and non-manifold
 // casters, very large and very small scales, a light moving through a caster, 8 overlapping
-// lights.
+// lights, a skinned character mid-walk.
+//
+// Each scene also checks the game's visibility query (ShadowSystem::visibility, what the rules
+// read every step) at receiver points of the same frame: bit for bit equal to point_visibility
+// over the same lights and caster data, and near the brute-force area-light reference
+// (reference.hpp). When the `exact` method lands its query needs the same two checks.
 #include "../render/scene_fixture.hpp"
 #include "gpu/gl_fixture.hpp"
 
+#include "penumbra/animation/animation_system.hpp"
+#include "penumbra/assets/gltf.hpp"
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/enclosure.hpp"
 #include "penumbra/shadow/hh_pass.hpp"
-#include "penumbra/pipeline/frame_pipeline.hpp"
+#include "penumbra/shadow/reference.hpp"
+#include "penumbra/shadow/visibility.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 #include "testing/paths.hpp"
 
@@ -24,8 +35,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <filesystem>
 #include <functional>
 
 using namespace penumbra;
@@ -47,12 +61,62 @@ struct Scenario {
     // that encloses the light, where the LI is ambiguous (a point on the cap) and N·L < 0
     // darkens it in every method.
     std::function<bool(glm::vec3)> skip = {};
+    // Runs once after the scene is instantiated (clips to play before the frame).
+    std::function<void(ecs::Registry&)> prepare = {};
+};
+
+struct QueryStats {
+    int points = 0;
+    double mae = 0.0, gross = 0.0;
 };
 
 struct Outcome {
     double mae = 0.0, gross = 0.0, lit = 0.0;
     bool finite = true;
     int receivers = 0;
+    // The visibility query against reference_visibility, at points spread over the view and
+    // at points in the pass's penumbra.
+    QueryStats query, query_soft;
+    int query_mismatches = 0; // not bit for bit point_visibility's value
+};
+
+// This frame's casters as the shadow system gathers them (ShadowSystem::gather_casters: every
+// WorldGeometry with casts_shadows and a triangle, in registry order), adjacency built anew
+// from the same positions and options: the caster data point_visibility is given.
+struct QueryCasters {
+    std::deque<shadow::MeshAdjacency> adjacency;
+    std::vector<shadow::ShadowCaster> casters;
+
+    QueryCasters(ecs::Registry& reg, const shadow::AdjacencyOptions& options) {
+        reg.view<scene::WorldGeometry>().each([&](const scene::WorldGeometry& g) {
+            if (!g.casts_shadows || g.positions.empty() || g.indices.size() < 3) return;
+            auto adj = shadow::build_adjacency(g.positions, g.indices, options);
+            if (!adj) return;
+            adjacency.push_back(std::move(*adj));
+            casters.push_back({&adjacency.back(), g.positions, g.bounds.min, g.bounds.max});
+        });
+    }
+
+    // What blocks `light` for the brute-force reference: closed casters entire, open (single
+    // sided) ones only where they face the light centre. That is the shadow module's documented
+    // policy (modules/shadow/README.md, "What it does not do"; stencil volumes and Heckbert/Herf
+    // share it), so the comparison measures the wedges' approximation, not the policy.
+    shadow::RayOccluders occluders(const shadow::LightShadow& light) const {
+        shadow::RayOccluders occ;
+        for (size_t c = 0; c < casters.size(); ++c) {
+            const shadow::MeshAdjacency& adj = *casters[c].adjacency;
+            if (shadow::is_closed(adj)) {
+                occ.add(casters[c].positions, adj.triangles);
+                continue;
+            }
+            std::vector<uint32_t> lit;
+            for (uint32_t t = 0; t < adj.triangle_count; ++t)
+                if (light.casters[c].lit[t])
+                    lit.insert(lit.end(), &adj.triangles[3 * t], &adj.triangles[3 * t] + 3);
+            occ.add(casters[c].positions, lit);
+        }
+        return occ;
+    }
 };
 
 class RobustnessTest : public test::GlTest {
@@ -61,6 +125,7 @@ protected:
     std::vector<Outcome> run(const Scenario& s) {
         ecs::Registry reg;
         scene::instantiate(reg, s.model);
+        if (s.prepare) s.prepare(reg);
         scene::update_world_transforms(reg);
         render::RendererOptions o;
         o.width = kW, o.height = kH;
@@ -79,23 +144,25 @@ protected:
         for (size_t k = 0; k < lights; ++k)
             w.push_back((*r)->read_li(int(k)));
         const auto depth = (*r)->read_depth();
+        // Top row first; reversed-Z depth is z_ndc (clip control zero to one).
+        auto surface_point = [&](size_t i) {
+            const int x = int(i % kW), y = int(i / kW);
+            const glm::vec4 ndc(2.0f * (float(x) + 0.5f) / kW - 1.0f,
+                                1.0f - 2.0f * (float(y) + 0.5f) / kH, depth[i], 1.0f);
+            const glm::vec4 wp = view.inv_view_proj * ndc;
+            return glm::vec3(wp) / wp.w;
+        };
+        std::vector<Outcome> out(lights);
+        check_query(s, reg, frame.shadows(), depth, w, surface_point, view.position, out);
         EXPECT_TRUE(frame.set_method(
             {.kind = shadow::MethodKind::HeckbertHerf, .samples = int(s.hh_samples)}));
         frame.run(reg, jobs_, view);
-        std::vector<Outcome> out(lights);
         for (size_t k = 0; k < lights; ++k) {
             const auto ref = (*r)->read_li(int(k));
             Outcome& oc = out[k];
             for (size_t i = 0; i < ref.size(); ++i) {
                 if (depth[i] <= 0.0f) continue;
-                if (s.skip) {
-                    // Top row first; reversed-Z depth is z_ndc (clip control zero to one).
-                    const int x = int(i % kW), y = int(i / kW);
-                    const glm::vec4 ndc(2.0f * (float(x) + 0.5f) / kW - 1.0f,
-                                        1.0f - 2.0f * (float(y) + 0.5f) / kH, depth[i], 1.0f);
-                    const glm::vec4 wp = view.inv_view_proj * ndc;
-                    if (s.skip(glm::vec3(wp) / wp.w)) continue;
-                }
+                if (s.skip && s.skip(surface_point(i))) continue;
                 if (!std::isfinite(w[k][i])) oc.finite = false;
                 const double a = std::clamp(double(w[k][i]) / 255.0, 0.0, 1.0);
                 const double b = std::clamp(double(ref[i]) / 255.0, 0.0, 1.0);
@@ -110,20 +177,93 @@ protected:
         return out;
     }
 
+    // The game's query at receiver points of this frame, each a hair off its surface towards
+    // the camera (as the depth sample is): about 300 spread over the view, and up to 200 more
+    // where the pass drew a penumbra (li: the pass's LI per light), where the wedges' error
+    // lives. Against point_visibility over the same frame's lights (the shadow system's frame)
+    // and the same caster data, and against the brute-force reference.
+    template <class SurfacePoint>
+    static void
+    check_query(const Scenario& s, ecs::Registry& reg, const shadow::ShadowSystem& shadows,
+                const std::vector<float>& depth, const std::vector<std::vector<float>>& li,
+                const SurfacePoint& surface_point, glm::vec3 eye, std::vector<Outcome>& out) {
+        const QueryCasters qc(reg, shadows.settings().adjacency);
+        const auto& frame_lights = shadows.shadow_frame().lights;
+        ASSERT_EQ(frame_lights.size(), out.size());
+        ASSERT_EQ(li.size(), out.size());
+        std::vector<size_t> pixels;
+        for (size_t i = 0; i < depth.size(); ++i)
+            if (depth[i] > 0.0f && !(s.skip && s.skip(surface_point(i)))) pixels.push_back(i);
+        auto every = [](const std::vector<size_t>& v, size_t n) {
+            std::vector<size_t> picked;
+            const size_t stride = std::max<size_t>(1, v.size() / n);
+            for (size_t i = 0; i < v.size(); i += stride)
+                picked.push_back(v[i]);
+            return picked;
+        };
+        const std::vector<size_t> spread = every(pixels, 300);
+        for (size_t k = 0; k < out.size(); ++k) {
+            const shadow::LightShadow& light = frame_lights[k];
+            const shadow::RayOccluders occluders = qc.occluders(light);
+            Outcome& oc = out[k];
+            std::vector<size_t> soft;
+            for (size_t i : pixels)
+                if (li[k][i] > 2.0f && li[k][i] < 253.0f) soft.push_back(i);
+            auto query = [&](size_t i, QueryStats& st) {
+                const glm::vec3 p = surface_point(i);
+                const glm::vec3 q = p + (eye - p) * 1e-3f;
+                const float v = shadows.visibility(k, q);
+                const float pv =
+                    shadow::point_visibility(light, qc.casters, q, shadows.li().falloff);
+                oc.query_mismatches += std::bit_cast<uint32_t>(v) != std::bit_cast<uint32_t>(pv);
+                const double ref = shadow::reference_visibility(occluders, light.light, q, {16, 3});
+                const double e = std::abs(double(v) - ref);
+                st.mae += e;
+                st.gross += e > 0.5;
+                ++st.points;
+            };
+            for (size_t i : spread)
+                query(i, oc.query);
+            for (size_t i : every(soft, 200))
+                query(i, oc.query_soft);
+            for (QueryStats* st : {&oc.query, &oc.query_soft})
+                if (st->points) st->mae /= st->points, st->gross /= st->points;
+        }
+    }
+
     void check(const Scenario& s) {
         const auto out = run(s);
         ASSERT_FALSE(out.empty()) << s.name;
         for (size_t k = 0; k < out.size(); ++k) {
             const Outcome& o = out[k];
             std::printf("[ robustness ] %-28s light %zu: %5d px, MAE %.4f, off > 0.5: %.2f%%, "
-                        "lit %.2f\n",
-                        s.name.c_str(), k, o.receivers, o.mae, 100.0 * o.gross, o.lit);
+                        "lit %.2f\n[ robustness ] %-28s query: %d points MAE %.4f, off > 0.5: "
+                        "%.2f%%; %d in the penumbra MAE %.4f, off > 0.5: %.2f%%\n",
+                        s.name.c_str(), k, o.receivers, o.mae, 100.0 * o.gross, o.lit, "",
+                        o.query.points, o.query.mae, 100.0 * o.query.gross, o.query_soft.points,
+                        o.query_soft.mae, 100.0 * o.query_soft.gross);
             SCOPED_TRACE(s.name + ", light " + std::to_string(k));
             EXPECT_GT(o.receivers, 1000);
             EXPECT_TRUE(o.finite);
             EXPECT_LT(o.mae, s.max_mae);
             EXPECT_LT(o.gross, s.max_gross);
             EXPECT_LE(o.lit, s.max_lit);
+            EXPECT_GT(o.query.points, 200);
+            EXPECT_EQ(o.query_mismatches, 0) << "ShadowSystem::visibility is not point_visibility";
+            // The query evaluates the wedges exactly as the pass does (li_eval.hpp; from the
+            // light centre, and the form is path independent to 2.4e-7), so against the truth it
+            // gets the scene's budget for the pass against Heckbert/Herf. Those budgets come from
+            // modules/shadow/README.md "Accuracy": a straight edge's penumbra is off by at most
+            // 0.067, whole scenes by 0.003-0.006 on average for lights small against the
+            // casters (0.02 here, with room for the reference's own noise), more where the view
+            // is mostly penumbra; an error above 0.5 is no interpolation error but a leak or a
+            // missing shadow.
+            EXPECT_LT(o.query.mae, s.max_mae);
+            EXPECT_LT(o.query.gross, s.max_gross);
+            // In the penumbra itself the straight-edge bound holds on average (measured
+            // 0.042-0.061 here): 0.067 plus the reference's noise (16x16 rays, about 0.01).
+            EXPECT_LT(o.query_soft.mae, 0.08);
+            EXPECT_LT(o.query_soft.gross, s.max_gross);
         }
     }
 
@@ -289,6 +429,38 @@ TEST_F(RobustnessTest, LightMovingThroughACaster) {
         }
         check(s);
     }
+}
+
+// A skinned caster: the generated humanoid (about 5k triangles, 21 joints) 0.3 s into its walk,
+// standing between the fixture's box and sphere. What casts is what skinning wrote (DESIGN), and
+// its limbs are features about as wide as the light.
+TEST_F(RobustnessTest, SkinnedCharacterMidWalk) {
+    auto loaded =
+        assets::load_gltf(std::filesystem::path(PENUMBRA_GENERATED_CONTENT_DIR) / "humanoid.gltf");
+    ASSERT_TRUE(loaded) << loaded.error().message << " (build penumbra_content)";
+    auto humanoid = std::make_shared<assets::Model>(std::move(*loaded));
+    const int walk = animation::find_animation(*humanoid, "walk");
+    ASSERT_GE(walk, 0);
+    // Close on the character and its shadow (towards +x, -z from light 0).
+    Scenario s{
+        "skinned humanoid mid-walk", fixture(0.3f, 1), {1.0f, 2.2f, 2.6f}, {0.3f, 0.5f, -0.3f}};
+    s.prepare = [humanoid, walk](ecs::Registry& reg) {
+        scene::instantiate(reg, humanoid);
+        animation::add_default_animators(reg);
+        size_t animators = 0, skinned = 0;
+        reg.view<animation::Animator>().each([&](animation::Animator& a) {
+            a.clips = {animation::ClipState{.animation = walk}};
+            a.weights = {1.0f};
+            ++animators;
+        });
+        reg.view<scene::DeformedMesh>().each(
+            [&](const scene::DeformedMesh& d) { skinned += d.skin >= 0; });
+        EXPECT_GT(animators, 0u);
+        EXPECT_GT(skinned, 0u);
+        for (int i = 0; i < 9; ++i)
+            animation::animate(reg, 1.0f / 30.0f);
+    };
+    check(s);
 }
 
 TEST_F(RobustnessTest, EightOverlappingLights) {

@@ -4,11 +4,11 @@
 
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/li_eval.hpp"
 #include "penumbra/shadow/point_volume.hpp"
-#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 #include "testing/golden.hpp"
@@ -53,9 +53,7 @@ protected:
         return rig;
     }
 
-    void frame(Rig& rig) {
-        rig.frame->run(rig.reg, jobs_, rig.view);
-    }
+    void frame(Rig& rig) { rig.frame->run(rig.reg, jobs_, rig.view); }
 
     JobSystem jobs_{1};
 };
@@ -112,8 +110,13 @@ TEST_F(WedgePassTest, GpuMatchesCpuSpecificationPerPixel) {
 }
 
 TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {
-    auto rig = make({0.3f, 2, true}, 96, 72);
+    auto rig = make({0.8f, 2, true}, 128, 96);
     ASSERT_TRUE(rig);
+    // Large lights, light 1 moved beside light 0, so their penumbrae overlap widely: the pixels
+    // where neither light clamps.
+    const auto lights = scene::lights_in_order(rig->reg);
+    ASSERT_EQ(lights.size(), 2u);
+    rig->reg.get<scene::LocalTransform>(lights[1]).value.translation = {-1.1f, 4.1f, 1.7f};
     rig->shadows().li().mode = shadow::LiMode::Both;
     rig->shadows().li().round = false;
     frame(*rig);
@@ -121,14 +124,20 @@ TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {
     auto mix = rig->renderer->read_li(render::kMixLayer);
     auto depth = rig->renderer->read_depth();
     double max_err = 0.0;
+    size_t compared = 0, surface = 0;
     for (size_t i = 0; i < mix.size(); ++i) {
         if (depth[i] <= 0.0f) continue;
+        ++surface;
         // Before clamping, mix = (l0 + l1) / 2 exactly; with clamping it differs only where one
         // light's unclamped sum left [0,255].
         if (l0[i] <= 0.0f || l0[i] >= 255.0f || l1[i] <= 0.0f || l1[i] >= 255.0f) continue;
         max_err = std::max(max_err, double(std::abs(mix[i] - 0.5f * (l0[i] + l1[i]))));
+        ++compared;
     }
-    EXPECT_LT(max_err, 0.5);
+    std::printf("[ wedge pass ] mix vs mean of the lights: %zu of %zu surface px, max %.4f\n",
+                compared, surface, max_err);
+    EXPECT_GT(compared, 250u); // both lights' penumbrae overlap here: measured 392 pixels
+    EXPECT_LT(max_err, 0.01);  // the same terms summed in another order (measured 0)
 }
 
 // LiMode::Both rasterizes each light once into its layer and the mix (two targets): the result

@@ -5,12 +5,16 @@
 # do, (2) after two seconds replaces it by a version that does not compile, then stops the
 # program with SIGTERM. Passes when the last frame (--screenshot at exit) is red: the good edit
 # showed and the broken one kept it; and when the log names forward.frag with a line number.
-# Exits 77 (ctest: skipped) without xvfb-run or xdotool.
+# Exits 77 (ctest: skipped) without xvfb-run or xdotool, 1 in CI (CI set).
 # Usage: xvfb_reload.sh flythrough|game EXE CONTENT_SRC OUT_DIR [extra program arguments...]
 set -u
 kind=$1 exe=$2 src=$3 dir=$4
 shift 4
 if ! command -v xvfb-run >/dev/null || ! command -v xdotool >/dev/null; then
+  if [[ -n ${CI:-} ]]; then # bootstrap installs both: in CI their absence is a broken setup
+    echo "xvfb_reload: CI is set and xvfb-run or xdotool is not installed: failing" >&2
+    exit 1
+  fi
   echo "xvfb_reload: xvfb-run or xdotool not installed: skipping"
   exit 77
 fi

@@ -30,7 +30,7 @@ Result<std::unique_ptr<Session>> open_session(const Options& opt) {
     return Session::create(so);
 }
 
-// The methods of a sweep or the suite, parsed; unavailable ones are dropped by the caller.
+// The methods of a sweep or the suite, parsed.
 Result<std::vector<Method>> parse_methods(const std::string& list) {
     std::vector<Method> out;
     std::stringstream ss(list);

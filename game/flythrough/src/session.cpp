@@ -140,7 +140,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
     if (auto s = frame.set_method(spec.method,
                                   {.wedge_pass = spec.wedge_pass, .lit_li = !spec.dump_li.empty()});
         !s)
-        return s.error(); // before loading: unavailable methods fail fast
+        return s.error(); // before loading the scene
     SceneOverrides ov{spec.light_count, spec.light_radius};
     auto loaded = spec.procedural_triangles > 0
                       ? load_procedural(reg, {spec.procedural_triangles, 0.3f}, ov)
