@@ -1,9 +1,9 @@
 // Shadow CPU pipeline benchmark: a 100k-triangle closed caster, deformed every frame as skinning
 // would, one light on one thread, stage by stage, fast vs reference; then build_shadow_frame
 // (what ShadowSystem::update runs every frame in the game and the tools) for one light and for
-// several lights and casters on the job system, split by pairs or by lights. Two casters (benchmark argument): 0 = a torus knot (long, thin, twisted:
-// ~2.5k silhouette edges), 1 = a noisy sphere (~350). Target: silhouettes + wedges <= 1 ms per
-// light here.
+// several lights and casters on the job system, split by pairs or by lights. Two casters (benchmark
+// argument): 0 = a torus knot (long, thin, twisted: ~2.5k silhouette edges), 1 = a noisy sphere
+// (~350). Target: silhouettes + wedges <= 1 ms per light here.
 #include "meshes.hpp"
 
 #include "penumbra/core/jobs.hpp"

@@ -11,9 +11,9 @@
 
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
-#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "testing/paths.hpp"
 
 #include <glm/geometric.hpp>

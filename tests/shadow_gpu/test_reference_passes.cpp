@@ -5,12 +5,12 @@
 
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
 #include "penumbra/shadow/hh_pass.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
 #include "penumbra/shadow/reference.hpp"
-#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "testing/paths.hpp"
 

@@ -1,17 +1,18 @@
 // One scene in one headless GL context, rendered with any shadow method: the shared core of the
 // comparison table, the PCSS sweep and the paper figures. A method is named as on the command
 // line and parsed by penumbra/shadow/shadow_method.hpp ("wedges", "wedges:falloff", "hard",
-// "hh:N", "pcss", "none") and configured by FramePipeline::set_method; each render returns the LI layers in [0,1] (lights first, the 255/n
-// mix last) and, when timed, the median frame and shadow-pass milliseconds.
+// "hh:N", "pcss", "none") and configured by FramePipeline::set_method; each render returns the LI
+// layers in [0,1] (lights first, the 255/n mix last) and, when timed, the median frame and
+// shadow-pass milliseconds.
 #pragma once
 
 #include "penumbra/scene/scene_file.hpp"
 
 #include "penumbra/app/app.hpp"
 #include "penumbra/core/image.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
-#include "penumbra/pipeline/frame_pipeline.hpp"
 
 #include <filesystem>
 #include <memory>

@@ -83,8 +83,7 @@ int main(int argc, char** argv) {
             return m ? std::string() : m.error().message;
         })
         ->capture_default_str();
-    cli.add_option("--methods", opt.methods,
-                   "comma-separated methods of sweeps and the suite")
+    cli.add_option("--methods", opt.methods, "comma-separated methods of sweeps and the suite")
         ->capture_default_str();
     cli.add_option("--li-mode", opt.li_mode, "mix (255/n single buffer) | per-light")
         ->check(CLI::IsMember({"mix", "per-light"}))

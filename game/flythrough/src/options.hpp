@@ -37,7 +37,7 @@ struct Options {
     bool window = false;
     bool profile_finish = true; // glFinish-bracketed pass timing (llvmpipe); false: timer queries
     bool progress = true;
-    bool falloff = false; // s' = 3s^2 - 2s^3
+    bool falloff = false;                   // s' = 3s^2 - 2s^3
     bool li_split = false, li_gate = false; // the LI pass's fill switches (WedgePassOptions)
     bool quiet = false;
     bool verbose = false;

@@ -202,8 +202,7 @@ int run_sweep(const Options& opt) {
             spec.light_radius = float(v);
             spec.label = fmt::format("radius={}", v);
         }
-        if (auto s = run_methods(**session, spec, *methods, runs, &sweep.values, v,
-                                 opt.ref_frames);
+        if (auto s = run_methods(**session, spec, *methods, runs, &sweep.values, v, opt.ref_frames);
             !s)
             return fail(s.error());
     }
@@ -242,9 +241,7 @@ int run_suite(const Options& opt) {
         spec.path = *path;
         spec.frames = opt.frames_given ? opt.frames : (opt.quick ? 4 : 24);
         spec.warmup = opt.warmup_given ? opt.warmup : (opt.quick ? 1 : 3);
-        if (auto s = run_methods(**session, spec, *methods, runs, nullptr, 0.0,
-                                 opt.ref_frames);
-            !s)
+        if (auto s = run_methods(**session, spec, *methods, runs, nullptr, 0.0, opt.ref_frames); !s)
             return fail(s.error());
     }
     if (!opt.quiet) print_table(runs, (*session)->system_info());

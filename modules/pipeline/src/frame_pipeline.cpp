@@ -12,8 +12,7 @@ FramePipeline::~FramePipeline() {
     renderer_.remove_overlay(&debug_view_);
 }
 
-Status FramePipeline::set_method(const shadow::ShadowMethod& method,
-                                 const MethodOptions& options) {
+Status FramePipeline::set_method(const shadow::ShadowMethod& method, const MethodOptions& options) {
     setup_.reset(); // unplugs the old pass before the new one is made
     auto setup = configure_shadow_method(method, shadows_, renderer_, options);
     if (!setup) return setup.error();

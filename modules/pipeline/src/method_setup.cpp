@@ -51,13 +51,13 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
     switch (method.kind) {
     case MethodKind::Wedges:
         if (method.falloff) li.falloff = true;
-    {
-        auto pass = std::make_unique<shadow::WedgeLiPass>(shadows.frame(), shadows.li());
-        pass->options() = options.wedge_pass;
-        setup->pass_ = std::move(pass);
-        setup->needs_update_ = true;
-        break;
-    }
+        {
+            auto pass = std::make_unique<shadow::WedgeLiPass>(shadows.frame(), shadows.li());
+            pass->options() = options.wedge_pass;
+            setup->pass_ = std::move(pass);
+            setup->needs_update_ = true;
+            break;
+        }
     case MethodKind::Hard:
         setup->pass_ = std::make_unique<shadow::VolumeLiPass>(shadows.frame(), shadows.li());
         setup->needs_update_ = true;

@@ -168,8 +168,7 @@ void run_pair_shadow_job(const PairShadowJob& job) {
     if (st.build_wedges) {
         build_wedges(adj, caster.positions, out.loops, job.light, st.wedges, job.scratch->wedges,
                      out.wedges);
-        out.eye_caps =
-            cap_crossings(caster, out.lit, out.light_inside, job.light.centre, job.eye);
+        out.eye_caps = cap_crossings(caster, out.lit, out.light_inside, job.light.centre, job.eye);
     }
     out.volume.clear();
     if (st.build_volumes)

@@ -5,7 +5,6 @@
 
 namespace penumbra::shadow {
 
-
 std::string ShadowMethod::name() const {
     switch (kind) {
     case MethodKind::Wedges:

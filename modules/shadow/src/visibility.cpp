@@ -33,7 +33,6 @@ int segment_crosses(const glm::dvec3& from, const glm::dvec3& d, const glm::dvec
     return det > 0.0 ? 1 : -1;
 }
 
-
 bool segment_hits_box(glm::vec3 a, glm::vec3 b, glm::vec3 lo, glm::vec3 hi) {
     glm::vec3 d = b - a;
     float t0 = 0.0f, t1 = 1.0f;

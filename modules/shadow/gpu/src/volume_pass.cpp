@@ -10,8 +10,7 @@
 namespace penumbra::shadow {
 
 render::VisibilityMode VolumeLiPass::mode() const {
-    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix
-                                                     : render::VisibilityMode::PerLight;
+    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix : render::VisibilityMode::PerLight;
 }
 
 void VolumeLiPass::execute(render::FrameContext& ctx) {

@@ -9,8 +9,7 @@
 namespace penumbra::shadow {
 
 render::VisibilityMode WedgeLiPass::mode() const {
-    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix
-                                                     : render::VisibilityMode::PerLight;
+    return li_.mode == LiMode::Mix ? render::VisibilityMode::Mix : render::VisibilityMode::PerLight;
 }
 
 Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {

@@ -19,7 +19,7 @@ namespace penumbra::pipeline {
 // Per-tool knobs of the passes. The LI mode is not here: every pass writes the layers
 // ShadowSystem::li().mode asks for, so all methods fill the same layers.
 struct MethodOptions {
-    shadow::PcssOptions pcss = {};          // pcss's parameters (li_mode replaced by li().mode)
+    shadow::PcssOptions pcss = {};            // pcss's parameters (li_mode replaced by li().mode)
     shadow::WedgePassOptions wedge_pass = {}; // the wedges' fill switches
     bool lit_li = false; // none: still fill every LI layer with 255 (LI dumps read "fully lit")
 };
@@ -40,9 +40,10 @@ public:
     double upload_ms() const; // the pass's own CPU upload time last frame (0 if none)
 
 private:
-    friend Result<std::unique_ptr<MethodSetup>>
-    configure_shadow_method(const shadow::ShadowMethod&, shadow::ShadowSystem&, render::Renderer&,
-                            const MethodOptions&);
+    friend Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::ShadowMethod&,
+                                                                        shadow::ShadowSystem&,
+                                                                        render::Renderer&,
+                                                                        const MethodOptions&);
     MethodSetup() = default;
 
     shadow::ShadowMethod method_;

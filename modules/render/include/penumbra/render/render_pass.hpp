@@ -22,9 +22,9 @@ namespace penumbra::render {
 struct FrameContext {
     const scene::CameraView& camera;
     std::span<const scene::FrameLight> lights; // scene::frame_lights: file order, radius scaled
-    const gpu::Texture& depth;           // D32F, reversed-Z (1 near, 0 far / empty)
-    const gpu::Buffer& frame_ubo;        // FrameUniforms, bound at 0
-    gpu::Texture& li;                    // R32F array, kLiLayers layers, viewport-sized
+    const gpu::Texture& depth;                 // D32F, reversed-Z (1 near, 0 far / empty)
+    const gpu::Buffer& frame_ubo;              // FrameUniforms, bound at 0
+    gpu::Texture& li;                          // R32F array, kLiLayers layers, viewport-sized
     std::span<gpu::Framebuffer> li_fbos; // one per LI layer: that layer as colour 0 + the depth
     gpu::PassTimer& timer;
     gpu::ShaderLibrary& shaders;

@@ -38,7 +38,6 @@ inline constexpr int kMaxHhSamples = 4096;
 // Parses one method name (exact, case-sensitive, no surrounding spaces). hh:N takes a decimal
 // N in [1, max_hh_samples]; a tool may allow fewer samples than the pass can take. Errors are
 // InvalidArgument and quote the bad string.
-Result<ShadowMethod> parse_shadow_method(std::string_view text,
-                                         int max_hh_samples = kMaxHhSamples);
+Result<ShadowMethod> parse_shadow_method(std::string_view text, int max_hh_samples = kMaxHhSamples);
 
 } // namespace penumbra::shadow

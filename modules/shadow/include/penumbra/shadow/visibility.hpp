@@ -29,8 +29,8 @@ int cap_crossings(const LightShadow& light, std::span<const ShadowCaster> caster
 
 // LI at p, unclamped: 1 - caps + the wedges' corrections at p, the caps counted along the
 // segment from the light centre (through which every quad plane passes, so the caps and the
-// wedges' hard/soft split agree on which side of a shadow boundary p is). Pass the camera position to get the LI buffer's clear value (keep it
-// unclamped: see li::li_clear_value).
+// wedges' hard/soft split agree on which side of a shadow boundary p is). Pass the camera position
+// to get the LI buffer's clear value (keep it unclamped: see li::li_clear_value).
 float eye_visibility(const LightShadow& light, std::span<const ShadowCaster> casters, glm::vec3 p,
                      bool falloff);
 

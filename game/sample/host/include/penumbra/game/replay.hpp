@@ -27,7 +27,7 @@ struct ReplayConfig {
     int light_count = 3;
     float radius_scale = 1.0f;
     std::string method = "wedges"; // a shadow-method name
-    bool falloff = true; // s' = 3s^2 - 2s^3 (the gameplay's visibility query uses it)
+    bool falloff = true;           // s' = 3s^2 - 2s^3 (the gameplay's visibility query uses it)
     bool operator==(const ReplayConfig&) const = default;
 };
 
