@@ -10,6 +10,8 @@
 #include "penumbra/shadow/adjacency.hpp"
 #include "penumbra/shadow/frame.hpp"
 
+#include <glm/common.hpp>
+
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -26,6 +28,7 @@ struct Fixture {
     MeshAdjacency adjacency;
     std::vector<std::vector<glm::vec3>> frames; // pre-deformed positions, cycled
     ShadowLight light{{0.5f, 0.7f, 9.0f}, 0.6f};
+    glm::vec3 lo{1e30f}, hi{-1e30f}; // bounds of every frame, as WorldGeometry keeps them
     explicit Fixture(int kind) {
         // Both 100,000 triangles.
         mesh = kind == 0 ? torus_knot(1.0f, 0.35f, 2, 3, 500, 100)
@@ -37,8 +40,11 @@ struct Fixture {
         }
         adjacency = std::move(*adj);
         frames.resize(8);
-        for (size_t i = 0; i < frames.size(); ++i)
+        for (size_t i = 0; i < frames.size(); ++i) {
             deform(mesh.positions, frames[i], 0.3f * float(i), 0.02f);
+            for (const glm::vec3& p : frames[i])
+                lo = glm::min(lo, p), hi = glm::max(hi, p);
+        }
     }
     std::span<const glm::vec3> frame(size_t i) const { return frames[i % frames.size()]; }
 };
@@ -171,7 +177,7 @@ void light_total(benchmark::State& state, Silhouettes sil, Hulls hulls) {
     if (hulls == Hulls::Clipped) receivers_box(opt);
     JobSystem inline_jobs(0);
     ShadowFrame frame;
-    ShadowCaster caster{&f.adjacency, {}};
+    ShadowCaster caster{&f.adjacency, {}, f.lo, f.hi}; // with bounds, as ShadowSystem passes
     size_t i = 0;
     for (auto _ : state) {
         caster.positions = f.frame(i++);
@@ -211,7 +217,7 @@ void BM_Frame(benchmark::State& state) {
     receivers_box(opt);
     opt.split = state.range(4) == 0 ? JobSplit::Pairs : JobSplit::Lights;
     ShadowFrame frame;
-    std::vector<ShadowCaster> cs(size_t(casters), ShadowCaster{&f.adjacency, {}});
+    std::vector<ShadowCaster> cs(size_t(casters), ShadowCaster{&f.adjacency, {}, f.lo, f.hi});
     size_t i = 0;
     for (auto _ : state) {
         for (ShadowCaster& c : cs)
