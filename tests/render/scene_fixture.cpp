@@ -1,17 +1,18 @@
 #include "scene_fixture.hpp"
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include <cmath>
 
 namespace penumbra::test {
-namespace {
 
-void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v, glm::vec3 n) {
-    uint32_t base = uint32_t(p.positions.size());
-    glm::vec3 corners[4] = {o, o + u, o + u + v, o + v};
-    glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v) {
+    const glm::vec3 n = glm::normalize(glm::cross(u, v));
+    const uint32_t base = uint32_t(p.positions.size());
+    const glm::vec3 corners[4] = {o, o + u, o + u + v, o + v};
+    const glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     for (int i = 0; i < 4; ++i) {
         p.positions.push_back(corners[i]);
         p.normals.push_back(n);
@@ -20,6 +21,8 @@ void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v, glm::
     for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
         p.indices.push_back(base + i);
 }
+
+namespace {
 
 assets::Primitive make_box(glm::vec3 half) {
     // Closed and welded: 8 corners, 12 triangles, outward winding (normals are per corner).
@@ -98,7 +101,7 @@ std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& opt) {
     m->materials = {ground, red, blue};
 
     assets::Primitive plane;
-    add_quad(plane, {-4, 0, 4}, {8, 0, 0}, {0, 0, -8}, {0, 1, 0});
+    add_quad(plane, {-4, 0, 4}, {8, 0, 0}, {0, 0, -8});
     plane.material = 0;
     assets::Primitive box = make_box({0.5f, 0.5f, 0.5f});
     box.material = 1;

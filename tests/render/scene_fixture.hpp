@@ -17,4 +17,8 @@ struct FixtureOptions {
 
 std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& options = {});
 
+// Appends the quad o, o + u, o + u + v, o + v (counter-clockwise seen from cross(u, v)), its
+// normal and unit uvs.
+void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v);
+
 } // namespace penumbra::test

@@ -12,6 +12,7 @@
 // pixel or layer) fails here before the golden comparison does.
 #include "../shadow/analytic_edge.hpp"
 #include "gpu/gl_fixture.hpp"
+#include "scene_fixture.hpp"
 
 #include "penumbra/core/image.hpp"
 #include "penumbra/core/jobs.hpp"
@@ -42,17 +43,6 @@ const glm::vec3 kLight(1.5f, 10.0f, 0.0f);
 constexpr float kRadius = 1.0f;
 const char* const kGolden = "tests/render/golden/shadowed_edges.png";
 
-void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v) {
-    const glm::vec3 n = glm::normalize(glm::cross(u, v));
-    const uint32_t base = uint32_t(p.positions.size());
-    for (glm::vec3 c : {o, o + u, o + u + v, o + v}) {
-        p.positions.push_back(c);
-        p.normals.push_back(n);
-    }
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
-        p.indices.push_back(base + i);
-}
-
 // Ground y = 0; occluder y = 5 over x in [-60, 0], z in [-60, 4]: its edges' shadows meet near
 // (-1.5, 0, 8), the far edges' lie far outside the view.
 std::shared_ptr<assets::Model> edges_scene(float intensity) {
@@ -65,8 +55,8 @@ std::shared_ptr<assets::Model> edges_scene(float intensity) {
     grey.roughness = 1.0f;
     m->materials = {grey};
     assets::Primitive ground, occluder;
-    add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
-    add_quad(occluder, {-60, kOccluderHeight, kEdgeZ}, {60, 0, 0}, {0, 0, -64});
+    test::add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
+    test::add_quad(occluder, {-60, kOccluderHeight, kEdgeZ}, {60, 0, 0}, {0, 0, -64});
     ground.material = occluder.material = 0;
     m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
     for (int i = 0; i < 2; ++i) {

@@ -6,6 +6,7 @@
 // occluded side, fraction = (acos(d) - d sqrt(1 - d^2)) / pi. tests/shadow/test_analytic.cpp
 // checks the CPU model the same way and explains the intrinsic error of the paper's linear
 // interpolation (0.058 at most against a perfect linear ramp, 0.040 with the falloff).
+#include "../render/scene_fixture.hpp"
 #include "../shadow/analytic_edge.hpp"
 #include "gpu/gl_fixture.hpp"
 
@@ -30,17 +31,6 @@ namespace {
 using test::disk_offset;
 using test::segment_fraction;
 
-void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v) {
-    const glm::vec3 n = glm::normalize(glm::cross(u, v));
-    const uint32_t base = uint32_t(p.positions.size());
-    for (glm::vec3 c : {o, o + u, o + u + v, o + v}) {
-        p.positions.push_back(c);
-        p.normals.push_back(n);
-    }
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
-        p.indices.push_back(base + i);
-}
-
 constexpr float kOccluderHeight = 5.0f;
 
 // Ground y = 0; occluder y = 5 over x in [-60, 0], z in [-60, 4], its straight edge along z at
@@ -50,8 +40,8 @@ std::shared_ptr<assets::Model> edge_scene(glm::vec3 light, float radius) {
     m->source = "analytic-edge";
     m->materials.push_back(assets::Material{});
     assets::Primitive ground, occluder;
-    add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
-    add_quad(occluder, {-60, kOccluderHeight, 4}, {60, 0, 0}, {0, 0, -64});
+    test::add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
+    test::add_quad(occluder, {-60, kOccluderHeight, 4}, {60, 0, 0}, {0, 0, -64});
     m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
     for (int i = 0; i < 2; ++i) {
         assets::Node n;
