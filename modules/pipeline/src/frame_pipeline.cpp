@@ -17,7 +17,6 @@ Status FramePipeline::set_method(const shadow::ShadowMethod& method, const Metho
     auto setup = configure_shadow_method(method, shadows_, renderer_, options);
     if (!setup) return setup.error();
     setup_ = std::move(*setup);
-    method_ = method;
     return {};
 }
 
@@ -25,8 +24,7 @@ void FramePipeline::set_debug_overlay(bool wedges, bool silhouettes) {
     debug_view_.options().wedges = wedges;
     debug_view_.options().silhouettes = silhouettes;
     renderer_.remove_overlay(&debug_view_);
-    debug_overlay_ = wedges || silhouettes;
-    if (debug_overlay_) renderer_.add_overlay(&debug_view_);
+    if (wedges || silhouettes) renderer_.add_overlay(&debug_view_);
 }
 
 void FramePipeline::run(ecs::Registry& reg, JobSystem& jobs, const CameraFn& camera,

@@ -45,7 +45,10 @@ public:
     // Makes `method` the frame's: its pass in the renderer and the shadow system's build
     // switches. Call again after changing li().mode (hh and pcss take it when configured).
     Status set_method(const shadow::ShadowMethod& method, const MethodOptions& options = {});
-    const shadow::ShadowMethod& method() const { return method_; }
+    // The configured method (none before the first set_method).
+    shadow::ShadowMethod method() const {
+        return setup_ ? setup_->method() : shadow::ShadowMethod{.kind = shadow::MethodKind::None};
+    }
     // Whether this frame's method reads the shadow system (wedges, hard).
     bool shadow_update() const { return setup_ && setup_->needs_shadow_update(); }
     double method_upload_ms() const { return setup_ ? setup_->upload_ms() : 0.0; }
@@ -78,8 +81,6 @@ private:
     shadow::ShadowSystem shadows_;
     animation::SkinningSystem skinning_;
     shadow::ShadowDebugView debug_view_;
-    bool debug_overlay_ = false;
-    shadow::ShadowMethod method_{.kind = shadow::MethodKind::None};
     std::unique_ptr<MethodSetup> setup_;
     float radius_scale_ = 1.0f;
     std::vector<scene::FrameLight> lights_;
