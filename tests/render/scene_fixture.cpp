@@ -145,4 +145,32 @@ std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& opt) {
     return m;
 }
 
+std::shared_ptr<assets::Model> make_edge_scene(glm::vec3 light, float radius, float intensity,
+                                               const assets::Material& material,
+                                               float occluder_height) {
+    auto m = std::make_shared<assets::Model>();
+    m->source = "analytic-edge";
+    m->materials = {material};
+    assets::Primitive ground, occluder;
+    add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
+    add_quad(occluder, {-60, occluder_height, 4}, {60, 0, 0}, {0, 0, -64});
+    ground.material = occluder.material = 0;
+    m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
+    for (int i = 0; i < 2; ++i) {
+        assets::Node n;
+        n.name = m->meshes[size_t(i)].name;
+        n.mesh = i;
+        m->nodes.push_back(n);
+        m->roots.push_back(i);
+    }
+    m->lights.push_back({"light", glm::vec3(1.0f), intensity, 0.0f, radius});
+    assets::Node l;
+    l.name = "light";
+    l.light = 0;
+    l.local.translation = light;
+    m->nodes.push_back(l);
+    m->roots.push_back(2);
+    return m;
+}
+
 } // namespace penumbra::test

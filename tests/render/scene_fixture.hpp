@@ -17,6 +17,13 @@ struct FixtureOptions {
 
 std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& options = {});
 
+// The analytic-edge scene: ground y = 0 (x, z in [-80, 80]); a flat occluder at y =
+// occluder_height over x in [-60, 0], z in [-60, 4] (straight edges along z at x = 0 and along x
+// at z = 4); one spherical light at `light`. Both meshes use `material`.
+std::shared_ptr<assets::Model> make_edge_scene(glm::vec3 light, float radius, float intensity,
+                                               const assets::Material& material,
+                                               float occluder_height = 5.0f);
+
 // Appends the quad o, o + u, o + u + v, o + v (counter-clockwise seen from cross(u, v)), its
 // normal and unit uvs.
 void add_quad(assets::Primitive& p, glm::vec3 o, glm::vec3 u, glm::vec3 v);

@@ -43,37 +43,13 @@ const glm::vec3 kLight(1.5f, 10.0f, 0.0f);
 constexpr float kRadius = 1.0f;
 const char* const kGolden = "tests/render/golden/shadowed_edges.png";
 
-// Ground y = 0; occluder y = 5 over x in [-60, 0], z in [-60, 4]: its edges' shadows meet near
-// (-1.5, 0, 8), the far edges' lie far outside the view.
-std::shared_ptr<assets::Model> edges_scene(float intensity) {
-    auto m = std::make_shared<assets::Model>();
-    m->source = "shadowed-edges";
+assets::Material grey_material() {
     assets::Material grey;
     grey.name = "grey";
     grey.base_color = {0.8f, 0.8f, 0.8f, 1.0f};
     grey.metallic = 0.0f;
     grey.roughness = 1.0f;
-    m->materials = {grey};
-    assets::Primitive ground, occluder;
-    test::add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
-    test::add_quad(occluder, {-60, kOccluderHeight, kEdgeZ}, {60, 0, 0}, {0, 0, -64});
-    ground.material = occluder.material = 0;
-    m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
-    for (int i = 0; i < 2; ++i) {
-        assets::Node n;
-        n.name = m->meshes[size_t(i)].name;
-        n.mesh = i;
-        m->nodes.push_back(n);
-        m->roots.push_back(i);
-    }
-    m->lights.push_back({"light", glm::vec3(1.0f), intensity, 0.0f, kRadius});
-    assets::Node l;
-    l.name = "light";
-    l.light = 0;
-    l.local.translation = kLight;
-    m->nodes.push_back(l);
-    m->roots.push_back(2);
-    return m;
+    return grey;
 }
 
 // The visible fraction of the light from ground point p, from the two edges' circular segments;
@@ -136,7 +112,8 @@ protected:
         auto r = make();
         if (!r) return {};
         ecs::Registry reg;
-        scene::instantiate(reg, edges_scene(intensity));
+        scene::instantiate(reg, test::make_edge_scene(kLight, kRadius, intensity, grey_material(),
+                                                      kOccluderHeight));
         pipeline::FramePipeline frame(*r);
         frame.li().mode = mode;
         EXPECT_TRUE(frame.set_method({.kind = method}));

@@ -33,33 +33,6 @@ using test::segment_fraction;
 
 constexpr float kOccluderHeight = 5.0f;
 
-// Ground y = 0; occluder y = 5 over x in [-60, 0], z in [-60, 4], its straight edge along z at
-// x = 0; one light of radius r at (lx, ly, 0).
-std::shared_ptr<assets::Model> edge_scene(glm::vec3 light, float radius) {
-    auto m = std::make_shared<assets::Model>();
-    m->source = "analytic-edge";
-    m->materials.push_back(assets::Material{});
-    assets::Primitive ground, occluder;
-    test::add_quad(ground, {-80, 0, 80}, {160, 0, 0}, {0, 0, -160});
-    test::add_quad(occluder, {-60, kOccluderHeight, 4}, {60, 0, 0}, {0, 0, -64});
-    m->meshes = {{"ground", {ground}, {}}, {"occluder", {occluder}, {}}};
-    for (int i = 0; i < 2; ++i) {
-        assets::Node n;
-        n.name = m->meshes[size_t(i)].name;
-        n.mesh = i;
-        m->nodes.push_back(n);
-        m->roots.push_back(i);
-    }
-    m->lights.push_back({"light", glm::vec3(1.0f), 100.0f, 0.0f, radius});
-    assets::Node l;
-    l.name = "light";
-    l.light = 0;
-    l.local.translation = light;
-    m->nodes.push_back(l);
-    m->roots.push_back(2);
-    return m;
-}
-
 struct RowResult {
     double mean = 0.0, max = 0.0;
     double intrinsic_mean = 0.0; // a perfect linear ramp (or its falloff) on the same pixels
@@ -70,7 +43,8 @@ class AnalyticRowTest : public test::GlTest {
 protected:
     RowResult render_row(glm::vec3 light, float radius, bool falloff, int size) {
         ecs::Registry reg;
-        scene::instantiate(reg, edge_scene(light, radius));
+        scene::instantiate(
+            reg, test::make_edge_scene(light, radius, 100.0f, assets::Material{}, kOccluderHeight));
         render::RendererOptions o;
         o.width = o.height = size;
         o.shader_dirs = {test::content_dir() / "shaders"};
