@@ -36,9 +36,7 @@ protected:
         return r ? std::move(*r) : nullptr;
     }
     scene::CameraView camera(ecs::Registry& reg, int w, int h) {
-        auto cam = scene::find_camera(reg, "main");
-        scene::CameraParams p{reg.get<scene::CameraComponent>(*cam).camera.yfov, 0.1f};
-        return scene::make_view(reg.get<scene::WorldTransform>(*cam).value, p, w, h);
+        return test::fixture_view(reg, w, h);
     }
     JobSystem jobs_{1};
 };

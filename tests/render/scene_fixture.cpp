@@ -1,5 +1,10 @@
 #include "scene_fixture.hpp"
 
+#include "penumbra/scene/components.hpp"
+#include "penumbra/scene/instantiate.hpp"
+
+#include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -171,6 +176,14 @@ std::shared_ptr<assets::Model> make_edge_scene(glm::vec3 light, float radius, fl
     m->nodes.push_back(l);
     m->roots.push_back(2);
     return m;
+}
+
+scene::CameraView fixture_view(ecs::Registry& reg, int w, int h) {
+    auto cam = scene::find_camera(reg, "main");
+    EXPECT_TRUE(cam.has_value()) << "no camera 'main'";
+    if (!cam) return scene::look_at({0, 3, 6}, {0, 0, 0}, {0.8f, 0.1f}, w, h);
+    scene::CameraParams p{reg.get<scene::CameraComponent>(*cam).camera.yfov, 0.1f};
+    return scene::make_view(reg.get<scene::WorldTransform>(*cam).value, p, w, h);
 }
 
 } // namespace penumbra::test

@@ -4,6 +4,8 @@
 #pragma once
 
 #include "penumbra/assets/model.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/scene/camera.hpp"
 
 #include <memory>
 
@@ -16,6 +18,9 @@ struct FixtureOptions {
 };
 
 std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& options = {});
+
+// The view of the fixture's camera "main" (near plane 0.1) at w x h.
+scene::CameraView fixture_view(ecs::Registry& reg, int w, int h);
 
 // The analytic-edge scene: ground y = 0 (x, z in [-80, 80]); a flat occluder at y =
 // occluder_height over x in [-60, 0], z in [-60, 4] (straight edges along z at x = 0 and along x

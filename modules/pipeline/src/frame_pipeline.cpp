@@ -43,7 +43,7 @@ void FramePipeline::run(ecs::Registry& reg, JobSystem& jobs, const CameraFn& cam
     skinning_.update(reg, jobs);
     times_.skinning_ms = sw.elapsed_ms();
 
-    lights_ = scene::frame_lights(reg, radius_scale_);
+    scene::frame_lights(reg, radius_scale_, lights_);
     view_ = camera();
     sw.restart();
     if (shadow_update())

@@ -11,6 +11,12 @@ namespace penumbra::scene {
 
 std::vector<FrameLight> frame_lights(ecs::Registry& reg, float radius_scale) {
     std::vector<FrameLight> out;
+    frame_lights(reg, radius_scale, out);
+    return out;
+}
+
+void frame_lights(ecs::Registry& reg, float radius_scale, std::vector<FrameLight>& out) {
+    out.clear();
     for (ecs::Entity e : lights_in_order(reg)) {
         const auto& l = reg.get<SphereLight>(e);
         if (!l.enabled) continue;
@@ -21,7 +27,6 @@ std::vector<FrameLight> frame_lights(ecs::Registry& reg, float radius_scale) {
         out.push_back({glm::vec3(reg.get<WorldTransform>(e).value[3]),
                        std::max(0.0f, l.radius * radius_scale), l.color * l.intensity, l.range});
     }
-    return out;
 }
 
 } // namespace penumbra::scene

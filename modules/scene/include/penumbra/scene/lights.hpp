@@ -18,7 +18,9 @@ struct FrameLight {
     float range = 0.0f;    // 0 = infinite
 };
 
-// Lights past kMaxLights are left out, with a warning.
+// Lights past kMaxLights are left out, with a warning. The second form refills `out`, keeping its
+// storage (what a frame loop calls).
 std::vector<FrameLight> frame_lights(ecs::Registry& reg, float radius_scale = 1.0f);
+void frame_lights(ecs::Registry& reg, float radius_scale, std::vector<FrameLight>& out);
 
 } // namespace penumbra::scene
