@@ -1,6 +1,7 @@
 #include "penumbra/pipeline/method_setup.hpp"
 
 #include "penumbra/core/check.hpp"
+#include "penumbra/shadow/exact_pass.hpp"
 #include "penumbra/shadow/hh_pass.hpp"
 #include "penumbra/shadow/volume_pass.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
@@ -46,7 +47,9 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
     setup->renderer_ = &renderer;
     auto& build = shadows.settings();
     auto& li = shadows.li();
-    build.build_wedges = method.kind == MethodKind::Wedges;
+    // exact counts its hard part with the edge wedges' quads: it builds wedges too.
+    build.build_wedges = method.kind == MethodKind::Wedges || method.kind == MethodKind::Exact;
+    build.build_exact = method.kind == MethodKind::Exact;
     build.build_volumes = method.kind == MethodKind::Hard;
     switch (method.kind) {
     case MethodKind::Wedges:
@@ -58,6 +61,14 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
             setup->needs_update_ = true;
             break;
         }
+    case MethodKind::Exact:
+        PENUMBRA_CHECK(method.samples >= shadow::kExactMinSamples &&
+                           method.samples <= shadow::kExactMaxSamples && method.samples % 32 == 0,
+                       "exact:N needs a multiple of 32 in range (parse_shadow_method checks)");
+        li.exact_samples = method.samples;
+        setup->pass_ = std::make_unique<shadow::ExactLiPass>(shadows.frame(), shadows.li());
+        setup->needs_update_ = true;
+        break;
     case MethodKind::Hard:
         setup->pass_ = std::make_unique<shadow::VolumeLiPass>(shadows.frame(), shadows.li());
         setup->needs_update_ = true;

@@ -37,6 +37,7 @@ void reset_frame(FrameShadows& f, glm::vec3 eye) {
     f.volume_vertices.clear();
     f.quad_vertices.clear();
     f.silhouette_lines.clear();
+    f.exact_edges.clear();
     f.eye = eye;
 }
 
@@ -55,6 +56,7 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
     range.wedge_first = uint32_t(f.wedges.size());
     range.volume_first = uint32_t(f.volume_vertices.size());
     range.quad_first = uint32_t(f.quad_vertices.size());
+    range.exact_first = uint32_t(f.exact_edges.size());
     int caps = 0;
     for (const CasterShadow& cs : light.casters) {
         f.volume_vertices.insert(f.volume_vertices.end(), cs.volume.begin(), cs.volume.end());
@@ -63,6 +65,7 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
         range.silhouette_edges += uint32_t(cs.silhouette.size());
         range.stats += cs.wedges.stats;
         caps += cs.eye_caps;
+        f.exact_edges.insert(f.exact_edges.end(), cs.exact_edges.begin(), cs.exact_edges.end());
         f.wedges.insert(f.wedges.end(), cs.wedges.gpu_wedges.begin(), cs.wedges.gpu_wedges.end());
         for (const Wedge& wd : cs.wedges.wedges)
             if (wd.kind == WedgeKind::Edge) {
@@ -71,6 +74,7 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
             }
     }
     range.quad_count = uint32_t(f.quad_vertices.size()) - range.quad_first;
+    range.exact_count = uint32_t(f.exact_edges.size()) - range.exact_first;
     range.wedge_count = uint32_t(f.wedges.size()) - range.wedge_first;
     range.volume_count = uint32_t(f.volume_vertices.size()) - range.volume_first;
     // The clear value: the camera's hard shadow-volume count (li_eval.hpp); each pixel adds its
@@ -170,6 +174,9 @@ void run_pair_shadow_job(const PairShadowJob& job) {
                      out.wedges);
         out.eye_caps = cap_crossings(caster, out.lit, out.light_inside, job.light.centre, job.eye);
     }
+    out.exact_edges.clear();
+    if (st.build_exact)
+        potential_silhouette_edges(adj, caster.positions, *job.planes, job.light, out.exact_edges);
     out.volume.clear();
     if (st.build_volumes)
         append_shadow_volume(adj, caster.positions, out.lit, out.light_inside, out.silhouette,
@@ -185,6 +192,8 @@ void build_shadow_frame(JobSystem& jobs, std::span<const ShadowCaster> casters,
     ShadowTimings& t = frame.timings;
     t.casters = uint32_t(casters.size());
     reset_frame(frame.merged, view.eye);
+    frame.merged.receivers_min = settings.wedges.receivers_min;
+    frame.merged.receivers_max = settings.wedges.receivers_max;
 
     frame.planes.resize(casters.size());
     for_each_item(jobs, casters.size(), settings.parallel, [&](size_t i) {

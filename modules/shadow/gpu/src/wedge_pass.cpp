@@ -120,25 +120,6 @@ void WedgeLiPass::upload() {
     upload_ms_ = upload.elapsed_ms();
 }
 
-void WedgeLiPass::copy_depth(render::FrameContext& ctx) {
-    // The fragment shader reads the scene depth while the same depth buffer depth-tests the
-    // wedges: sample a copy, not the attachment (no feedback loop). A depth blit, since
-    // glCopyImageSubData of depth-stencil images is not dependable on every driver.
-    if (!depth_copy_ || depth_copy_.width() != ctx.depth.width() ||
-        depth_copy_.height() != ctx.depth.height()) {
-        depth_copy_ = gpu::Texture::create_2d(ctx.depth.internal_format(), ctx.depth.width(),
-                                              ctx.depth.height());
-        depth_copy_.set_filter(GL_NEAREST, GL_NEAREST);
-        // A depth-stencil texture samples its depth only when asked to.
-        glTextureParameteri(depth_copy_.id(), GL_DEPTH_STENCIL_TEXTURE_MODE, GL_DEPTH_COMPONENT);
-        copy_fbo_ = gpu::Framebuffer::create();
-        copy_fbo_.attach_depth(depth_copy_);
-    }
-    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, ctx.depth.width(),
-                           ctx.depth.height(), 0, 0, ctx.depth.width(), ctx.depth.height(),
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-}
-
 void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
     const FrameShadows& f = frame_;
     const size_t n = f.lights.size();
@@ -194,13 +175,13 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
         return;
     }
     upload();
-    copy_depth(ctx);
+    depth_copy_.update(ctx);
     const gpu::Program& prog = ctx.shaders.get(program_);
     prog.use();
     prog.set("u_falloff", li_.falloff);
     prog.set("u_round", li_.round);
     if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
-    depth_copy_.bind(2);
+    depth_copy_.texture().bind(2);
     vao_.bind();
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);

@@ -101,6 +101,14 @@ void ShadowSystem::update(ecs::Registry& reg, JobSystem& jobs,
 
 float ShadowSystem::visibility(size_t light, glm::vec3 p) const {
     if (light >= frame_.lights.size()) return 1.0f;
+    if (settings_.build_exact) {
+        const LightShadow& ls = frame_.lights[light];
+        const LightShadowRange& r = frame_.merged.lights[light];
+        const int h = cap_crossings(ls, active_, ls.light.centre, p);
+        return exact_visibility(
+            p, ls.light, std::span(frame_.merged.exact_edges).subspan(r.exact_first, r.exact_count),
+            h, {.samples = li_.exact_samples, .closed_form = li_.exact_closed_form});
+    }
     return point_visibility(frame_.lights[light], active_, p, li_.falloff);
 }
 

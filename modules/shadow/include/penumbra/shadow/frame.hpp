@@ -10,6 +10,7 @@
 
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/exact.hpp"
 #include "penumbra/shadow/silhouette.hpp"
 #include "penumbra/shadow/wedge.hpp"
 
@@ -41,6 +42,7 @@ struct BuildSettings {
     AdjacencyOptions adjacency;
     bool build_wedges = true;   // penumbra wedges (the product)
     bool build_volumes = false; // hard stencil shadow volumes from each light's centre
+    bool build_exact = false;   // potential silhouette edges for the exact method (exact.hpp)
     // The plain silhouette pass (loops and a map) instead of the fast one: same result, slower.
     bool reference_silhouettes = false;
     bool parallel = true; // jobs on the job system; off: inline on the calling thread
@@ -63,6 +65,7 @@ struct CasterShadow {
     SilhouetteLoops loops;
     WedgeOutput wedges;            // wedges, GPU wedges, hulls (indices local to this pair)
     std::vector<glm::vec4> volume; // the hard shadow volume (BuildSettings::build_volumes)
+    std::vector<GpuExactEdge> exact_edges; // potential silhouette edges (build_exact)
     int eye_caps = 0;              // caps crossed by the segment light -> eye
     double silhouette_ms = 0.0;    // facing + edges + loops
     double wedge_ms = 0.0;         // wedges + packing + hulls + volume
@@ -109,6 +112,7 @@ struct LightShadowRange {
     uint32_t near_first = 0, near_count = 0;     // indices: hulls near the camera, back faces
     uint32_t volume_first = 0, volume_count = 0; // hard shadow volume triangles (z-fail, capped)
     uint32_t quad_first = 0, quad_count = 0;     // the edge wedges' quads, vertices (6 per quad)
+    uint32_t exact_first = 0, exact_count = 0;   // potential silhouette edges (build_exact)
     float eye_li = 1.0f; // LI at the camera (unclamped), the LI buffer's clear value
     WedgeStats stats;
     uint32_t silhouette_edges = 0;
@@ -130,7 +134,10 @@ struct FrameShadows {
     // LI pass can count the hard part by rasterizing them (WedgePassOptions::split_hard).
     std::vector<glm::vec4> quad_vertices;
     std::vector<glm::vec3> silhouette_lines; // 2 points per silhouette edge (debug view)
+    std::vector<GpuExactEdge> exact_edges;   // every light's potential silhouette edges
     glm::vec3 eye{0.0f};
+    // Bounds every receiver and the eye (BuildSettings::wedges.receivers_*; empty: unknown).
+    glm::vec3 receivers_min{1.0f}, receivers_max{-1.0f};
 };
 
 struct ShadowTimings {

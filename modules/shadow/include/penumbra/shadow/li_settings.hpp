@@ -15,6 +15,10 @@ struct LiSettings {
     LiMode mode = LiMode::PerLight;
     bool falloff = false; // s' = 3s^2 - 2s^3 [§4.2]
     bool round = true;    // add round(k * (s_i - s_f)) as the paper's integer buffer does
+    // The exact method (exact.hpp): light samples (a multiple of 32, 32..256) and the closed form
+    // where one edge alone crosses the light.
+    int exact_samples = 64;
+    bool exact_closed_form = true;
 };
 
 } // namespace penumbra::shadow

@@ -1,5 +1,5 @@
-// Shadow methods by name: the one place a method string ("wedges", "wedges:falloff", "hard",
-// "hh:N", "pcss", "none") becomes a ShadowMethod value. The game, the flythrough and the
+// Shadow methods by name: the one place a method string ("wedges", "wedges:falloff", "exact",
+// "exact:N", "hard", "hh:N", "pcss", "none") becomes a ShadowMethod value. The game, the flythrough and the
 // comparison tool parse through here, and penumbra/pipeline/method_setup.hpp turns the value into
 // the renderer's pass and the shadow system's switches. No GL.
 #pragma once
@@ -13,6 +13,7 @@ namespace penumbra::shadow {
 
 enum class MethodKind {
     Wedges,       // penumbra wedges (the product) [§4]
+    Exact,        // exact:N, the visible fraction from depth complexity (exact.hpp)
     Hard,         // stencil shadow volumes from each light's centre
     HeckbertHerf, // hh:N, the accumulation reference (hh_pass.hpp)
     Pcss,         // cube-map PCSS (pcss_pass.hpp)
@@ -21,7 +22,7 @@ enum class MethodKind {
 
 struct ShadowMethod {
     MethodKind kind = MethodKind::Wedges;
-    int samples = 0;      // hh:N: light samples per light
+    int samples = 0;      // hh:N and exact:N: light samples per light
     bool falloff = false; // wedges:falloff: s' = 3s^2 - 2s^3 [§4.2]
 
     std::string name() const; // canonical spelling: "wedges", "wedges:falloff", "hh:128", ...
@@ -30,13 +31,18 @@ struct ShadowMethod {
 
 // Every spelling parse_shadow_method accepts, as the error messages list them.
 inline constexpr std::string_view kShadowMethodNames =
-    "wedges, wedges:falloff, hard, hh:N, pcss or none";
+    "wedges, wedges:falloff, exact, exact:N, hard, hh:N, pcss or none";
+
+// Every method a menu offers, in menu order (hh and exact at their usual sample counts).
+inline constexpr std::string_view kShadowMethodMenu[] = {
+    "wedges", "wedges:falloff", "exact", "exact:128", "hard", "hh:64", "hh:256", "pcss", "none"};
 
 // The most light samples hh:N takes (the Heckbert/Herf pass's own limit).
 inline constexpr int kMaxHhSamples = 4096;
 
-// Parses one method name (exact, case-sensitive, no surrounding spaces). hh:N takes a decimal
-// N in [1, max_hh_samples]; a tool may allow fewer samples than the pass can take. Errors are
+// Parses one method name (case-sensitive, no surrounding spaces). hh:N takes a decimal N in
+// [1, max_hh_samples]; a tool may allow fewer samples than the pass can take. exact is exact:64;
+// exact:N takes a multiple of 32 in [32, 256]. Errors are
 // InvalidArgument and quote the bad string.
 Result<ShadowMethod> parse_shadow_method(std::string_view text, int max_hh_samples = kMaxHhSamples);
 

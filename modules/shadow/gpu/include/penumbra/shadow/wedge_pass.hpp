@@ -13,6 +13,7 @@
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
+#include "penumbra/shadow/depth_copy.hpp"
 #include "penumbra/shadow/frame.hpp"
 #include "penumbra/shadow/li_settings.hpp"
 
@@ -43,7 +44,6 @@ public:
 private:
     Status ensure_programs(gpu::ShaderLibrary& shaders);
     void upload();                               // the frame's wedges, hull vertices, indices
-    void copy_depth(render::FrameContext& ctx);  // the depth the fragment shader samples
     void draw_layers(render::FrameContext& ctx); // per light, mix or both, as li_.mode asks
     void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                     float mix_scale);
@@ -55,8 +55,7 @@ private:
     bool program_failed_ = false;
     gpu::Buffer wedges_, vertices_, indices_, quads_;
     gpu::VertexArray vao_, quad_vao_;
-    gpu::Texture depth_copy_;
-    gpu::Framebuffer copy_fbo_;
+    DepthCopy depth_copy_;
     std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
     double upload_ms_ = 0.0;
 };

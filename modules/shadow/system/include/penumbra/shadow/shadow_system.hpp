@@ -40,7 +40,8 @@ public:
     const LiSettings& li() const { return li_; }
 
     // The fraction of light `light` (index into this frame's lights) that point p sees, from
-    // this frame's wedges and facing: the CPU query the game uses (umbra 0, lit 1).
+    // this frame's wedges and facing (or, when the exact method's edges are built, its model:
+    // exact.hpp): the CPU query the game uses (umbra 0, lit 1).
     float visibility(size_t light, glm::vec3 p) const;
 
 private:

@@ -1,0 +1,118 @@
+// The `exact` method's CPU half: the fraction of a spherical light's solid angle a point sees
+// (DESIGN's V), up to the sampling of the light, from the light's potential silhouette edges —
+// depth-complexity counting after Laine et al. 2005 ("Soft Shadow Volumes for Ray Tracing").
+// README.md ("Beyond the paper: exact") gives the derivation and the decisions.
+//
+// Occluders. The occluders of a light sample q are the triangles facing q (the hard method's and
+// the wedges' caps, taken per sample): D(q), q's depth complexity at p, is the number of them the
+// segment p -> q crosses. q is visible when D(q) = 0; V is the solid-angle weight of those samples.
+//
+// Counting. D(centre) is the hard count from the light's centre, which the LI pass already has
+// (the quads' crossings). Walking from the centre's projection to q's in the projection from p,
+// D changes only where the path crosses the projection of an edge that is a silhouette as seen
+// from p (one of its triangles faces p, the other not: k = ±1), or an open edge whose triangle
+// faces away from p. Every such edge whose projection reaches the light is a potential
+// silhouette of the light sphere: an edge whose two triangles do not both face the whole sphere
+// the same way (open edges included). Those are what potential_silhouette_edges keeps.
+//
+// Samples. A fixed pattern in the unit disk (a Fibonacci spiral, equal area) scaled to the
+// light's disk in the gnomonic projection from p (planes through p become lines), weighted to
+// solid angle (cos³ of the angle off the axis), oriented by a frame that turns smoothly with the
+// direction p -> centre: animated casters and a moving camera change V smoothly.
+//
+// Closed form. Where one edge alone crosses the light, fully, the fraction behind it is the
+// spherical cap's segment beyond a plane through p (exact_segment_fraction): no sampling error on
+// straight shadow boundaries.
+#pragma once
+
+#include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/silhouette.hpp"
+#include "penumbra/shadow/wedge.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/ext/vector_int4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace penumbra::shadow {
+
+struct ShadowCaster; // frame.hpp
+
+// One potential silhouette edge for the GPU, std430 (64 bytes). An edge used by two triangles
+// carries both planes; an open edge, or one incidence of an edge with more than two triangles,
+// has a zero plane for the missing one (a zero plane never counts as facing away from p).
+//   struct GpuExactEdge { vec4 a, b, plane_fwd, plane_back; };
+// plane_fwd is the unit plane of the triangle traversing a -> b, plane_back of the one
+// traversing b -> a; a.w and b.w are 0.
+struct alignas(16) GpuExactEdge {
+    glm::vec4 a{0.0f};
+    glm::vec4 b{0.0f};
+    glm::vec4 plane_fwd{0.0f};
+    glm::vec4 plane_back{0.0f};
+};
+static_assert(sizeof(GpuExactEdge) == 64);
+
+// Light samples of exact:N. N is a multiple of 32 (one 32-bit mask word per 32 samples).
+inline constexpr int kExactMinSamples = 32;
+inline constexpr int kExactMaxSamples = 256;
+inline constexpr int kExactDefaultSamples = 64;
+
+// Appends the potential silhouette edges of one caster for one light (centre c, radius r): every
+// edge unless both its triangles face the whole sphere the same way; an open edge unless its
+// triangle faces away from the whole sphere. Planes from the caster's positions (unit normals).
+void potential_silhouette_edges(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
+                                const TrianglePlanes& planes, const ShadowLight& light,
+                                std::vector<GpuExactEdge>& out);
+
+// Sample k of n in the unit disk: equal-area Fibonacci spiral (radius sqrt((k + 0.5) / n), angle
+// k times the golden angle). The GLSL pass reads the same values from a uniform array.
+glm::vec2 exact_disk_sample(int k, int n);
+
+// For a cone of half-angle `theta` and a plane through its apex at angular distance `delta` from
+// the axis (delta >= 0): the fraction of the cone's solid angle beyond the plane, away from the
+// axis. 0.5 at delta = 0, 0 at delta >= theta.
+double exact_segment_fraction(double delta, double theta);
+
+struct ExactOptions {
+    int samples = kExactDefaultSamples;
+    bool closed_form = true; // one edge fully across the light: the exact segment
+};
+
+// V at p for light `light`: h is the hard count at p from the light's centre (caps crossed by
+// the segment p -> centre); `edges` the light's potential silhouette edges. The model the GPU pass
+// implements (exact_resolve.frag), in plain loops over integer counters.
+float exact_visibility(glm::vec3 p, const ShadowLight& light, std::span<const GpuExactEdge> edges,
+                       int h, const ExactOptions& options = {});
+
+// Reference: the same light samples, each by a ray cast against every triangle of `casters`
+// facing the sample (their positions and topology), counting crossings. No edges, no h: what
+// exact_visibility must equal (closed_form off) up to ties on edges.
+float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
+                                 std::span<const ShadowCaster> casters, int samples);
+
+// Screen tiles of the exact pass: per tile the edges whose influence region (the points from
+// which the edge's projection reaches the light, inside the receivers' box) can cover one of its
+// pixels. Conservative. `items` holds the edges' indices into the span given, tile by tile;
+// tile t's are items[offsets[t], offsets[t + 1]).
+struct ExactTiles {
+    int tile = 16;
+    int tiles_x = 0, tiles_y = 0;
+    std::vector<uint32_t> offsets; // tiles_x * tiles_y + 1
+    std::vector<uint32_t> items;
+    std::vector<glm::ivec4> rects;  // scratch: per edge its tile rectangle [x0, y0, x1, y1)
+    std::vector<uint32_t> scratch; // fill cursors
+};
+
+// Bins `edges` of one light into tiles of `tile` pixels over a width x height viewport.
+// view_proj maps world to clip space (any depth convention); receivers_min/max bound every point
+// a pixel can show (an empty box, min > max: unknown, every edge goes to every tile).
+void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& light,
+                     glm::vec3 receivers_min, glm::vec3 receivers_max, const glm::mat4& view_proj,
+                     int width, int height, int tile, ExactTiles& out);
+
+} // namespace penumbra::shadow

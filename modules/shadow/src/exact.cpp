@@ -1,0 +1,360 @@
+// The exact method's CPU half: potential silhouette edges, the depth-complexity model of V, its
+// ray-cast reference and the screen-tile binning of the GPU pass.
+#include "penumbra/shadow/exact.hpp"
+
+#include "penumbra/shadow/frame.hpp"
+#include "penumbra/shadow/hull.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace penumbra::shadow {
+
+namespace {
+
+// +1: the triangle faces every point of the sphere; -1: none; 0: some.
+int sphere_facing(glm::vec4 plane, const ShadowLight& light) {
+    const float len = glm::length(glm::vec3(plane));
+    if (!(len > 0.0f)) return -1; // zero area: never an occluder
+    const float d = glm::dot(glm::vec3(plane), light.centre) + plane.w;
+    if (d > light.radius * len) return 1;
+    if (d < -light.radius * len) return -1;
+    return 0;
+}
+
+glm::vec4 unit_plane(const TrianglePlanes& planes, uint32_t t) {
+    const glm::vec3 n(planes.nx[t], planes.ny[t], planes.nz[t]);
+    const float len = glm::length(n);
+    if (!(len > 0.0f)) return glm::vec4(0.0f);
+    return glm::vec4(n / len, planes.d[t] / len);
+}
+
+float plane_at(glm::vec4 plane, glm::vec3 p) { return glm::dot(glm::vec3(plane), p) + plane.w; }
+
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// The frame samples are laid out in: w towards the light's centre, t1 and t2 across it. A fixed
+// reference direction (x, or z where w is close to x) makes it turn smoothly with w.
+struct LightFrame {
+    glm::vec3 w, t1, t2;
+    float distance = 0.0f;
+    float tan_theta = 0.0f; // the light disk's radius in the gnomonic plane at unit distance
+    float theta = 0.0f;
+};
+
+bool light_frame(glm::vec3 p, const ShadowLight& light, LightFrame& f) {
+    const glm::vec3 rel = light.centre - p;
+    f.distance = glm::length(rel);
+    if (!(f.distance > light.radius * 1.000001f) || light.radius <= 0.0f) return false;
+    f.w = rel / f.distance;
+    const glm::vec3 ref = std::abs(f.w.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    f.t1 = glm::normalize(ref - glm::dot(ref, f.w) * f.w);
+    f.t2 = glm::cross(f.w, f.t1);
+    const float s = light.radius / f.distance;
+    f.theta = std::asin(s);
+    f.tan_theta = s / std::sqrt(1.0f - s * s);
+    return true;
+}
+
+// One edge seen from p in unit-disk coordinates (the light's disk has radius 1).
+struct ProjectedEdge {
+    glm::vec2 x0, x1;
+    float orientation = 0.0f; // sign of cross2(x0, x1)
+    int delta = 0;            // the change of D for samples behind the edge
+    bool full = false;        // both ends outside the disk: a full chord
+    float line_distance = 0;  // the edge line's distance from the disk's centre
+};
+
+// False when the edge does not change any sample's count at p.
+bool project_edge(const GpuExactEdge& e, glm::vec3 p, const LightFrame& f, ProjectedEdge& out) {
+    const int k = int(plane_at(e.plane_fwd, p) < 0.0f) - int(plane_at(e.plane_back, p) < 0.0f);
+    if (k == 0) return false;
+    glm::vec3 r0 = glm::vec3(e.a) - p, r1 = glm::vec3(e.b) - p;
+    float z0 = glm::dot(r0, f.w), z1 = glm::dot(r1, f.w);
+    // Only what lies between p and the light occludes it: clip to depths (zmin, distance).
+    const float zmin = 1e-5f * f.distance, zmax = f.distance;
+    auto clip = [&](float lo, bool keep_above) {
+        const bool in0 = keep_above ? z0 >= lo : z0 <= lo, in1 = keep_above ? z1 >= lo : z1 <= lo;
+        if (!in0 && !in1) return false;
+        if (in0 != in1) {
+            const float s = (lo - z0) / (z1 - z0);
+            const glm::vec3 x = r0 + s * (r1 - r0);
+            (in0 ? r1 : r0) = x;
+            (in0 ? z1 : z0) = lo;
+        }
+        return true;
+    };
+    if (!clip(zmin, true) || !clip(zmax, false)) return false;
+    const float scale0 = 1.0f / (z0 * f.tan_theta), scale1 = 1.0f / (z1 * f.tan_theta);
+    out.x0 = glm::vec2(glm::dot(r0, f.t1), glm::dot(r0, f.t2)) * scale0;
+    out.x1 = glm::vec2(glm::dot(r1, f.t1), glm::dot(r1, f.t2)) * scale1;
+    const glm::vec2 d = out.x1 - out.x0;
+    const float len2 = glm::dot(d, d);
+    const float t = len2 > 0.0f ? std::clamp(-glm::dot(out.x0, d) / len2, 0.0f, 1.0f) : 0.0f;
+    const glm::vec2 nearest = out.x0 + t * d;
+    if (glm::dot(nearest, nearest) >= 1.0f) return false; // misses the light
+    const float c = cross2(out.x0, out.x1);
+    if (c == 0.0f) return false; // its plane holds the axis: a measure-zero set of samples
+    out.orientation = c > 0.0f ? 1.0f : -1.0f;
+    out.delta = -k * int(out.orientation);
+    out.full = glm::dot(out.x0, out.x0) > 1.0f && glm::dot(out.x1, out.x1) > 1.0f;
+    out.line_distance = std::abs(c) / std::sqrt(len2);
+    return true;
+}
+
+// The path from the disk's centre to g crosses the projected edge.
+bool behind(const ProjectedEdge& e, glm::vec2 g) {
+    const float o = e.orientation;
+    return o * cross2(e.x0, g) >= 0.0f && o * cross2(g, e.x1) >= 0.0f &&
+           o * cross2(e.x1 - e.x0, g - e.x0) < 0.0f;
+}
+
+// Solid-angle weight of unit-disk sample g: dΩ = dA / (1 + |x|²)^(3/2) in the gnomonic plane.
+float sample_weight(glm::vec2 g, float tan_theta) {
+    const float q = 1.0f + tan_theta * tan_theta * glm::dot(g, g);
+    return 1.0f / (q * std::sqrt(q));
+}
+
+glm::vec3 sample_direction(const LightFrame& f, glm::vec2 g) {
+    return glm::normalize(f.w + f.tan_theta * (g.x * f.t1 + g.y * f.t2));
+}
+
+} // namespace
+
+void potential_silhouette_edges(const MeshAdjacency& adj, std::span<const glm::vec3> positions,
+                                const TrianglePlanes& planes, const ShadowLight& light,
+                                std::vector<GpuExactEdge>& out) {
+    auto facing = [&](uint32_t t) {
+        return t >= adj.triangle_count ? -1 : sphere_facing(unit_plane(planes, t), light);
+    };
+    auto plane = [&](uint32_t t) {
+        return t >= adj.triangle_count ? glm::vec4(0.0f) : unit_plane(planes, t);
+    };
+    auto point = [&](uint32_t welded) { return glm::vec4(positions[adj.position_index(welded)], 0); };
+    for (size_t e = 0; e < adj.edge_v0.size(); ++e) {
+        const uint32_t tf = adj.edge_tri_fwd[e], tb = adj.edge_tri_back[e];
+        const int ff = facing(tf), fb = facing(tb);
+        if (ff == fb && ff != 0) continue; // both face the whole light the same way
+        out.push_back({point(adj.edge_v0[e]), point(adj.edge_v1[e]), plane(tf), plane(tb)});
+    }
+    for (const GeneralEdge& g : adj.general_edges)
+        for (uint32_t i = 0; i < g.count; ++i) {
+            const EdgeIncidence& inc = adj.general_incidence[g.first + i];
+            if (facing(inc.triangle) < 0) continue; // never an occluder of this light
+            const glm::vec4 pl = plane(inc.triangle);
+            out.push_back({point(g.v0), point(g.v1), inc.forward ? pl : glm::vec4(0.0f),
+                           inc.forward ? glm::vec4(0.0f) : pl});
+        }
+}
+
+glm::vec2 exact_disk_sample(int k, int n) {
+    constexpr double kGolden = 2.399963229728653; // π (3 - √5)
+    const double r = std::sqrt((double(k) + 0.5) / double(n));
+    const double phi = double(k) * kGolden;
+    return glm::vec2(float(r * std::cos(phi)), float(r * std::sin(phi)));
+}
+
+double exact_segment_fraction(double delta, double theta) {
+    if (delta >= theta) return 0.0;
+    const double cap = 2.0 * std::numbers::pi * (1.0 - std::cos(theta));
+    const double seg = 2.0 * (std::acos(std::clamp(std::sin(delta) / std::sin(theta), -1.0, 1.0)) -
+                              std::cos(theta) *
+                                  std::acos(std::clamp(std::tan(delta) / std::tan(theta), -1.0, 1.0)));
+    return std::clamp(seg / cap, 0.0, 0.5);
+}
+
+float exact_visibility(glm::vec3 p, const ShadowLight& light, std::span<const GpuExactEdge> edges,
+                       int h, const ExactOptions& options) {
+    LightFrame f;
+    if (!light_frame(p, light, f)) return h <= 0 ? 1.0f : 0.0f;
+    const int n = std::clamp(options.samples, kExactMinSamples, kExactMaxSamples);
+    int counts[kExactMaxSamples];
+    std::fill(counts, counts + n, h);
+    int crossing = 0;
+    ProjectedEdge e, only;
+    for (const GpuExactEdge& edge : edges) {
+        if (!project_edge(edge, p, f, e)) continue;
+        ++crossing;
+        only = e;
+        for (int k = 0; k < n; ++k)
+            if (behind(e, exact_disk_sample(k, n))) counts[k] += e.delta;
+    }
+    if (crossing == 0) return h == 0 ? 1.0f : 0.0f;
+    if (options.closed_form && crossing == 1 && only.full) {
+        const double frac = exact_segment_fraction(std::atan(only.line_distance * f.tan_theta),
+                                                   f.theta);
+        return float((h == 0 ? 1.0 - frac : 0.0) + (h + only.delta == 0 ? frac : 0.0));
+    }
+    double lit = 0.0, total = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const float wk = sample_weight(exact_disk_sample(k, n), f.tan_theta);
+        total += wk;
+        if (counts[k] == 0) lit += wk;
+    }
+    return float(lit / total);
+}
+
+namespace {
+
+// Segment p -> q (open) against a triangle (Möller-Trumbore, double).
+bool segment_hits_triangle(glm::dvec3 p, glm::dvec3 q, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const glm::dvec3 d = q - p, e1 = b - a, e2 = c - a;
+    const glm::dvec3 pv = glm::cross(d, e2);
+    const double det = glm::dot(e1, pv);
+    if (det == 0.0) return false;
+    const double inv = 1.0 / det;
+    const glm::dvec3 tv = p - a;
+    const double u = glm::dot(tv, pv) * inv;
+    if (u < 0.0 || u > 1.0) return false;
+    const glm::dvec3 qv = glm::cross(tv, e1);
+    const double v = glm::dot(d, qv) * inv;
+    if (v < 0.0 || u + v > 1.0) return false;
+    const double t = glm::dot(e2, qv) * inv;
+    return t > 0.0 && t < 1.0;
+}
+
+} // namespace
+
+float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
+                                 std::span<const ShadowCaster> casters, int samples) {
+    LightFrame f;
+    if (!light_frame(p, light, f)) return 1.0f;
+    const int n = std::clamp(samples, kExactMinSamples, kExactMaxSamples);
+    double lit = 0.0, total = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const glm::vec2 g = exact_disk_sample(k, n);
+        const glm::vec3 dir = sample_direction(f, g);
+        // First hit of the ray p + t·dir on the sphere.
+        const glm::vec3 oc = p - light.centre;
+        const float b = glm::dot(oc, dir), c = glm::dot(oc, oc) - light.radius * light.radius;
+        const float t = -b - std::sqrt(std::max(b * b - c, 0.0f));
+        const glm::vec3 q = p + t * dir;
+        bool visible = true;
+        for (const ShadowCaster& caster : casters) {
+            const MeshAdjacency& adj = *caster.adjacency;
+            for (uint32_t tri = 0; tri < adj.triangle_count && visible; ++tri) {
+                const glm::vec3 A = caster.positions[adj.triangles[3 * tri]];
+                const glm::vec3 B = caster.positions[adj.triangles[3 * tri + 1]];
+                const glm::vec3 C = caster.positions[adj.triangles[3 * tri + 2]];
+                if (plane_at(triangle_plane(A, B, C), q) <= 0.0f) continue; // not facing q
+                if (segment_hits_triangle(p, q, A, B, C)) visible = false;
+            }
+            if (!visible) break;
+        }
+        const float wk = sample_weight(g, f.tan_theta);
+        total += wk;
+        if (visible) lit += wk;
+    }
+    return float(lit / total);
+}
+
+namespace {
+
+// The region from which edge a -> b can hide part of the light, as a wedge [§4.1's planes]: the
+// two planes through the edge tangent to the sphere, and at each end a plane through the end
+// that leaves the sphere outside and the other end inside (every point y + t(y - q), y on the
+// edge, q on the sphere, t > 0, lies inside them). False where no such planes exist (the edge's
+// line passes through the light, or the edge points into the light).
+bool influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& w) {
+    const glm::vec3 c = light.centre;
+    const glm::vec3 along = b - a;
+    const float len = glm::length(along);
+    if (!(len > 0.0f)) return false;
+    w.a = a, w.b = b;
+    w.edge_dir = along / len;
+    const glm::vec3 n = glm::cross(a - c, w.edge_dir);
+    const float line_distance = glm::length(n);
+    if (!(line_distance > light.radius * 1.001f)) return false;
+    w.quad_normal = n / line_distance;
+    const glm::vec3 f = c - light.radius * w.quad_normal, bk = c + light.radius * w.quad_normal;
+    const glm::vec3 nf = glm::normalize(glm::cross(a - f, w.edge_dir));
+    const glm::vec3 nb = glm::normalize(glm::cross(w.edge_dir, a - bk));
+    w.front = glm::vec4(nf, -glm::dot(nf, a));
+    w.back = glm::vec4(nb, -glm::dot(nb, a));
+    auto side = [&](glm::vec3 x, glm::vec3 toward_other, glm::vec4& plane) {
+        const glm::vec3 ax = x - c;
+        const float dist = glm::length(ax);
+        const glm::vec3 axis = ax / dist;
+        const float s = light.radius / dist, co = std::sqrt(std::max(1.0f - s * s, 0.0f));
+        const glm::vec3 perp = -(toward_other - glm::dot(toward_other, axis) * axis);
+        const float pl = glm::length(perp);
+        if (!(pl > 1e-6f)) return false;
+        const glm::vec3 m = co * (perp / pl) - s * axis;
+        if (!(glm::dot(m, toward_other) < -1e-6f)) return false;
+        plane = glm::vec4(m, -glm::dot(m, x));
+        return true;
+    };
+    return side(a, w.edge_dir, w.left) && side(b, -w.edge_dir, w.right);
+}
+
+// The tile rectangle of a convex hull's vertices; false when a vertex is at or behind the eye
+// (the caller takes the whole screen).
+bool screen_rect(const WedgeHull& hull, const glm::mat4& view_proj, int width, int height, int tile,
+                 glm::ivec4& rect) {
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (uint32_t i = 0; i < hull.vertex_count; ++i) {
+        const glm::vec4 clip = view_proj * hull.vertices[i];
+        if (!(clip.w > 1e-6f)) return false;
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    }
+    const glm::vec2 size{float(width), float(height)};
+    const glm::vec2 plo = (lo * 0.5f + 0.5f) * size, phi = (hi * 0.5f + 0.5f) * size;
+    const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
+    rect.x = std::clamp(int(std::floor(plo.x / float(tile))), 0, tx);
+    rect.y = std::clamp(int(std::floor(plo.y / float(tile))), 0, ty);
+    rect.z = std::clamp(int(std::floor(phi.x / float(tile))) + 1, 0, tx);
+    rect.w = std::clamp(int(std::floor(phi.y / float(tile))) + 1, 0, ty);
+    return true;
+}
+
+} // namespace
+
+void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& light,
+                     glm::vec3 receivers_min, glm::vec3 receivers_max, const glm::mat4& view_proj,
+                     int width, int height, int tile, ExactTiles& out) {
+    out.tile = tile;
+    out.tiles_x = (width + tile - 1) / tile;
+    out.tiles_y = (height + tile - 1) / tile;
+    const size_t tiles = size_t(out.tiles_x) * size_t(out.tiles_y);
+    const bool box = glm::all(glm::lessThanEqual(receivers_min, receivers_max));
+    const glm::ivec4 everywhere(0, 0, out.tiles_x, out.tiles_y);
+    out.rects.resize(edges.size());
+    out.offsets.assign(tiles + 1, 0);
+    Wedge w;
+    WedgeHull hull;
+    for (size_t i = 0; i < edges.size(); ++i) {
+        glm::ivec4& rect = out.rects[i];
+        rect = everywhere;
+        if (!box) continue;
+        if (!influence_wedge(glm::vec3(edges[i].a), glm::vec3(edges[i].b), light, w)) continue;
+        if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, receivers_min, receivers_max))
+            continue;
+        bool finite = true;
+        for (uint32_t v = 0; v < hull.vertex_count; ++v)
+            finite = finite && hull.vertices[v].w != 0.0f;
+        if (!finite || !screen_rect(hull, view_proj, width, height, tile, rect)) rect = everywhere;
+    }
+    // Counting sort by tile: counts, prefix sums, fill.
+    for (const glm::ivec4& r : out.rects)
+        for (int y = r.y; y < r.w; ++y)
+            for (int x = r.x; x < r.z; ++x)
+                ++out.offsets[size_t(y) * out.tiles_x + x + 1];
+    for (size_t t = 0; t < tiles; ++t)
+        out.offsets[t + 1] += out.offsets[t];
+    out.items.resize(out.offsets[tiles]);
+    std::vector<uint32_t>& cursor = out.scratch;
+    cursor.assign(out.offsets.begin(), out.offsets.end() - 1);
+    for (size_t i = 0; i < out.rects.size(); ++i) {
+        const glm::ivec4& r = out.rects[i];
+        for (int y = r.y; y < r.w; ++y)
+            for (int x = r.x; x < r.z; ++x)
+                out.items[cursor[size_t(y) * out.tiles_x + x]++] = uint32_t(i);
+    }
+}
+
+} // namespace penumbra::shadow

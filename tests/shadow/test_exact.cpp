@@ -1,0 +1,232 @@
+// The exact method's CPU half: its method names, the potential silhouette edges, the depth-
+// complexity model against ray casting with the same samples, the closed form against
+// integration and the straight edge, and the screen bins against the unbinned model.
+#include "analytic_edge.hpp"
+#include "helpers.hpp"
+
+#include "penumbra/shadow/exact.hpp"
+#include "penumbra/shadow/method.hpp"
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace penumbra::shadow {
+namespace {
+
+using test::Caster;
+using test::LightRun;
+
+TEST(ExactMethod, ParsesSampleCounts) {
+    auto m = parse_shadow_method("exact");
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->kind, MethodKind::Exact);
+    EXPECT_EQ(m->samples, kExactDefaultSamples);
+    EXPECT_EQ(m->name(), "exact");
+    auto m128 = parse_shadow_method("exact:128");
+    ASSERT_TRUE(m128);
+    EXPECT_EQ(m128->samples, 128);
+    EXPECT_EQ(m128->name(), "exact:128");
+    for (const char* bad : {"exact:0", "exact:33", "exact:288", "exact:", "exact:+64", "exact:64x"})
+        EXPECT_FALSE(parse_shadow_method(bad)) << bad;
+    for (std::string_view menu : kShadowMethodMenu)
+        EXPECT_TRUE(parse_shadow_method(menu)) << menu;
+}
+
+struct Scene {
+    std::vector<std::unique_ptr<Caster>> casters;
+    LightRun run;
+    std::vector<GpuExactEdge> edges;
+
+    void build(const ShadowLight& light) {
+        run.options.build_exact = true;
+        std::vector<const Caster*> cs;
+        for (auto& c : casters)
+            cs.push_back(c.get());
+        run.run(cs, light);
+        edges.clear();
+        for (const CasterShadow& c : run.out.casters)
+            edges.insert(edges.end(), c.exact_edges.begin(), c.exact_edges.end());
+    }
+    int h(glm::vec3 p) const {
+        return cap_crossings(run.out, run.casters, run.out.light.centre, p);
+    }
+    float model(glm::vec3 p, int samples, bool closed_form) const {
+        return exact_visibility(p, run.out.light, edges, h(p),
+                                {.samples = samples, .closed_form = closed_form});
+    }
+    float reference(glm::vec3 p, int samples) const {
+        return exact_visibility_reference(p, run.out.light, run.casters, samples);
+    }
+};
+
+TEST(ExactEdges, PointLightKeepsExactlyTheSilhouette) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 2, 0}, 1.0f, 0.35f, 32, 16)));
+    s.build({{0.7f, 6.0f, 0.3f}, 0.0f});
+    size_t silhouette = 0;
+    for (const CasterShadow& c : s.run.out.casters)
+        silhouette += c.silhouette.size();
+    EXPECT_EQ(s.edges.size(), silhouette);
+    Scene big;
+    big.casters.push_back(std::make_unique<Caster>(test::torus({0, 2, 0}, 1.0f, 0.35f, 32, 16)));
+    big.build({{0.7f, 6.0f, 0.3f}, 1.0f});
+    EXPECT_GT(big.edges.size(), silhouette); // a wider band of potential silhouettes
+}
+
+TEST(ExactEdges, OpenEdgesFacingAwayFromTheWholeLightAreDropped) {
+    Scene up, down;
+    up.casters.push_back(std::make_unique<Caster>(
+        test::quad({-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}))); // faces +y
+    up.build({{0, 4, 0}, 0.5f});
+    EXPECT_EQ(up.edges.size(), 4u);
+    down.casters.push_back(std::make_unique<Caster>(
+        test::quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}))); // faces -y
+    down.build({{0, 4, 0}, 0.5f});
+    EXPECT_EQ(down.edges.size(), 0u);
+}
+
+// Receiver points on the ground y = 0 under the casters, and some in the air between them.
+std::vector<glm::vec3> probe_points(float extent, int n, uint32_t seed) {
+    std::vector<glm::vec3> pts;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            pts.push_back({extent * (2.0f * (float(i) + 0.5f) / float(n) - 1.0f), 0.0f,
+                           extent * (2.0f * (float(j) + 0.5f) / float(n) - 1.0f)});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-extent, extent), y(0.0f, 1.5f);
+    for (int i = 0; i < n * n / 4; ++i)
+        pts.push_back({u(rng), y(rng), u(rng)});
+    return pts;
+}
+
+// The model equals ray casting with the same samples (closed form off) except where a sample
+// ray grazes an edge; both are the same estimator.
+void expect_model_matches_reference(const Scene& s, float extent, int samples) {
+    const auto pts = probe_points(extent, 24, 7);
+    int differing = 0, penumbra = 0;
+    double worst = 0.0;
+    for (glm::vec3 p : pts) {
+        const float m = s.model(p, samples, false), r = s.reference(p, samples);
+        if (r > 0.0f && r < 1.0f) ++penumbra;
+        const double diff = std::abs(double(m) - double(r));
+        if (diff > 1e-4) ++differing;
+        worst = std::max(worst, diff);
+    }
+    EXPECT_GT(penumbra, int(pts.size()) / 20) << "the probes should cross penumbrae";
+    EXPECT_LE(differing, int(pts.size()) / 100) << "worst " << worst;
+    EXPECT_LT(worst, 0.1);
+}
+
+TEST(ExactModel, MatchesRayCastingOnOverlappingSpheres) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({-0.4f, 1.5f, 0}, 0.6f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({0.4f, 1.7f, 0.2f}, 0.6f, 24, 12)));
+    s.build({{0.3f, 5.0f, 0.2f}, 1.2f}); // a light larger than the occluders' features
+    expect_model_matches_reference(s, 3.0f, 64);
+}
+
+TEST(ExactModel, MatchesRayCastingOnSelfShadowingTorusAndOpenQuad) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(
+        test::quad({0.5f, 2.2f, 0.5f}, {0.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 0.5f})));
+    s.build({{-0.5f, 4.5f, 0.8f}, 0.8f});
+    expect_model_matches_reference(s, 3.0f, 128);
+}
+
+TEST(ExactModel, MatchesRayCastingOnANoisySphere) {
+    Scene s;
+    s.casters.push_back(
+        std::make_unique<Caster>(test::noisy_sphere({0, 1.5f, 0}, 0.8f, 32, 16, 0.15f, 3)));
+    s.build({{1.0f, 5.0f, -0.5f}, 0.7f});
+    expect_model_matches_reference(s, 3.0f, 64);
+}
+
+TEST(ExactClosedForm, SegmentFractionMatchesIntegration) {
+    // Directions uniform in solid angle over the cone, on a fine stratified grid.
+    for (double theta : {0.05, 0.3, 0.7})
+        for (double frac_delta : {0.0, 0.3, 0.6, 0.95}) {
+            const double delta = frac_delta * theta;
+            const glm::dvec3 m(0.0, std::cos(delta), -std::sin(delta)); // plane normal, off axis
+            const int nu = 600, nphi = 600;
+            double beyond = 0.0;
+            for (int i = 0; i < nu; ++i) {
+                const double cz = 1.0 - (double(i) + 0.5) / nu * (1.0 - std::cos(theta));
+                const double sz = std::sqrt(1.0 - cz * cz);
+                for (int j = 0; j < nphi; ++j) {
+                    const double phi = 2.0 * std::numbers::pi * (double(j) + 0.5) / nphi;
+                    const glm::dvec3 d(sz * std::cos(phi), sz * std::sin(phi), cz);
+                    if (glm::dot(d, m) > 0.0) beyond += 1.0;
+                }
+            }
+            EXPECT_NEAR(exact_segment_fraction(delta, theta), beyond / (nu * nphi), 2e-3)
+                << "theta " << theta << " delta " << delta;
+        }
+    EXPECT_DOUBLE_EQ(exact_segment_fraction(0.4, 0.3), 0.0);
+}
+
+TEST(ExactClosedForm, StraightEdgeMatchesTheCircularSegment) {
+    // A large occluder y = 2, x < 0 under a light at height 6: receivers on y = 0 across the
+    // penumbra of its straight edge x = 0.
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(
+        test::quad({-20, 2, -20}, {-20, 2, 20}, {0, 2, 20}, {0, 2, -20})));
+    const ShadowLight light{{0.0f, 6.0f, 0.0f}, 0.5f};
+    s.build(light);
+    double sum = 0.0;
+    int n = 0;
+    // Off the point right under the edge, where the centre's ray grazes it (a tie in h).
+    for (int i = 0; i < 100; ++i) {
+        const glm::vec3 p(-0.35f + 0.7f * (float(i) + 0.5f) / 100.0f, 0.0f, 0.1f);
+        const double d = penumbra::test::disk_offset(p, light.centre, light.radius, {0, 2, 0},
+                                                     {0, 0, 1}, {-1, 2, 0});
+        if (std::abs(d) >= 1.0) continue;
+        const double truth = penumbra::test::segment_fraction(d);
+        sum += std::abs(double(s.model(p, 64, true)) - truth);
+        ++n;
+    }
+    ASSERT_GT(n, 30);
+    EXPECT_LT(sum / n, 0.002);
+}
+
+TEST(ExactTiles, BinnedEdgesGiveTheUnbinnedModel) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    const ShadowLight light{{-0.5f, 4.5f, 0.8f}, 0.8f};
+    s.build(light);
+    const int width = 160, height = 120, tile = 16;
+    const glm::vec3 eye(4.0f, 5.0f, 6.0f);
+    const glm::mat4 view_proj =
+        glm::perspective(0.9f, float(width) / float(height), 0.1f, 100.0f) *
+        glm::lookAt(eye, glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
+    ExactTiles tiles;
+    bin_exact_edges(s.edges, light, lo, hi, view_proj, width, height, tile, tiles);
+    ASSERT_EQ(tiles.offsets.size(), size_t(tiles.tiles_x * tiles.tiles_y + 1));
+    EXPECT_LT(tiles.items.size(), s.edges.size() * size_t(tiles.tiles_x * tiles.tiles_y) / 4)
+        << "bins should be much smaller than every edge in every tile";
+    int checked = 0;
+    std::vector<GpuExactEdge> in_tile;
+    for (glm::vec3 p : probe_points(2.9f, 30, 3)) {
+        const glm::vec4 clip = view_proj * glm::vec4(p, 1.0f);
+        const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(width, height);
+        if (clip.w <= 0.0f || px.x < 0 || px.y < 0 || px.x >= width || px.y >= height) continue;
+        const int t = int(px.y) / tile * tiles.tiles_x + int(px.x) / tile;
+        in_tile.clear();
+        for (uint32_t i = tiles.offsets[t]; i < tiles.offsets[t + 1]; ++i)
+            in_tile.push_back(s.edges[tiles.items[i]]);
+        const ExactOptions o{.samples = 64, .closed_form = false};
+        EXPECT_EQ(exact_visibility(p, light, in_tile, s.h(p), o),
+                  exact_visibility(p, light, s.edges, s.h(p), o))
+            << p.x << " " << p.y << " " << p.z;
+        ++checked;
+    }
+    EXPECT_GT(checked, 300);
+}
+
+} // namespace
+} // namespace penumbra::shadow
