@@ -12,3 +12,5 @@ add_subdirectory(shadow/system) # the ECS adapter: GL-free, like the module
 add_subdirectory(shadow/gpu)
 # The one frame sequence, over all of the above.
 add_subdirectory(pipeline)
+# The overlay pieces that read the frame.
+add_subdirectory(debug_ui/frame)

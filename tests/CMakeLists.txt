@@ -11,7 +11,7 @@ target_compile_definitions(penumbra_testing PRIVATE
 
 foreach(dir core ecs platform gpu assets module app scene animation shadow shadow_gpu render pipeline
             debug_ui
-            sample flythrough tools fuzz)
+            sample flythrough viewer tools fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -18,6 +18,7 @@ uniform vec3 u_emissive;
 uniform float u_metallic;
 uniform float u_roughness;
 uniform bool u_has_base_color_tex;
+uniform bool u_two_sided; // glTF doubleSided (back faces are culled otherwise)
 
 float li_layer(int layer) {
     float li = texelFetch(u_li, ivec3(gl_FragCoord.xy, layer), 0).r;
@@ -34,8 +35,9 @@ void main() {
     s.position = v_world;
     vec3 n = normalize(v_normal);
     vec3 v = normalize(u_camera_pos.xyz - v_world);
-    // Two-sided lighting for surfaces seen from behind (open meshes, double-sided materials).
-    s.normal = dot(n, v) < 0.0 ? -n : n;
+    // Double-sided materials are lit on the side seen; a single-sided surface keeps its normal
+    // (its back faces are culled, and a smooth normal turning away at a silhouette stays dark).
+    s.normal = u_two_sided && dot(n, v) < 0.0 ? -n : n;
 
     int mode = u_counts.y;
     vec3 direct = vec3(0.0);

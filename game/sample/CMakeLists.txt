@@ -9,6 +9,7 @@ get_property(_content_dir GLOBAL PROPERTY PENUMBRA_GENERATED_CONTENT_DIR)
 add_executable(penumbra-game src/main.cpp src/game.cpp src/hud.cpp src/logic_loader.cpp)
 target_link_libraries(penumbra-game PRIVATE penumbra_options penumbra::game_host
   penumbra::game_logic penumbra::app penumbra::pipeline penumbra::assets penumbra::debug_ui
+  penumbra::debug_ui_frame
   CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-game PRIVATE

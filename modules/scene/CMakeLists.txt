@@ -6,5 +6,7 @@ penumbra_library(scene
     src/scene_file.cpp
     src/node_extras.cpp
     src/lights.cpp
+    src/orbit.cpp
+    src/ground.cpp
   DEPS penumbra::core penumbra::ecs penumbra::assets glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

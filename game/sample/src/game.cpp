@@ -5,6 +5,7 @@
 #include "penumbra/core/clock.hpp"
 #include "penumbra/core/file.hpp"
 #include "penumbra/core/log.hpp"
+#include "penumbra/debug_ui/frame_panels.hpp"
 #include "penumbra/gpu/gl.hpp"
 #include "penumbra/platform/glfw.hpp"
 #include "penumbra/scene/components.hpp"
@@ -157,6 +158,13 @@ int Game::setup() {
     ro.hot_reload = !opt_.headless;
     ro.ambient = glm::vec3(0.05f, 0.055f, 0.07f);
     ro.clear_color = glm::vec3(0.01f, 0.012f, 0.02f);
+    // A night sky: deep blue overhead, a faint glow at the horizon, stars.
+    ro.sky = render::Sky{.zenith = {0.004f, 0.006f, 0.022f},
+                         .horizon = {0.035f, 0.04f, 0.075f},
+                         .nadir = {0.01f, 0.012f, 0.02f},
+                         .stars = 0.22f};
+    // The orbs: what burns the player, as wide as their penumbrae (never casters).
+    ro.light_spheres.enabled = true;
     finish_timing_ = app_->context().renderer_string().find("llvmpipe") != std::string::npos;
     ro.timing = finish_timing_ ? gpu::TimingMode::Finish : gpu::TimingMode::TimerQuery;
     auto renderer = render::Renderer::create(ro);
@@ -219,19 +227,14 @@ ReplayConfig Game::current_config() const {
 }
 
 void Game::apply_controls() {
-    auto method = shadow::parse_shadow_method(controls_.method);
-    if (!method) { // a replay names a method this build does not know: keep the current one
-        log::warn("game", "{}", method.error().message);
-        method = frame_->method();
+    if (auto s = debug_ui::apply_shadow_controls(controls_, *frame_); !s) {
+        // A replay names a method this build does not know: keep the current one.
+        log::warn("game", "{}", s.error().message);
+        controls_.method = frame_->method().name();
+        if (auto again = debug_ui::apply_shadow_controls(controls_, *frame_); !again)
+            log::warn("game", "{}", again.error().message);
     }
-    auto& li = frame_->li();
-    li.falloff = controls_.falloff;
-    li.mode = controls_.li_mode == debug_ui::LiModeChoice::Mix ? shadow::LiMode::Mix
-                                                               : shadow::LiMode::PerLight;
-    frame_->set_radius_scale(controls_.radius_scale);
-    shadows_active_ = method->kind != shadow::MethodKind::None;
-    if (auto s = frame_->set_method(*method); !s) log::warn("game", "{}", s.error().message);
-    frame_->set_debug_overlay(controls_.wedge_wireframe, controls_.silhouettes);
+    shadows_active_ = frame_->method().kind != shadow::MethodKind::None;
     state_.level.light_count =
         uint32_t(std::clamp(controls_.light_count, 0, int(light_nodes_.size())));
     auto& reg = app_->registry();

@@ -3,6 +3,7 @@
 #include "game.hpp"
 
 #include "penumbra/core/clock.hpp"
+#include "penumbra/debug_ui/frame_panels.hpp"
 
 #include <imgui.h>
 
@@ -155,18 +156,7 @@ void Game::overlay() {
             renderer_->shaders().reload_all();
     debug_ui::frame_stats_panel(frames_);
     if (ImGui::CollapsingHeader("passes", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const auto& t = frame_->shadows().timings();
-        std::vector<debug_ui::CpuTime> cpu = {
-            {"skinning", frame_->skinning().stats().ms},
-            {"silhouettes (sum of jobs)", t.silhouette_ms},
-            {"wedges (sum of jobs)", t.wedge_ms},
-            {"shadow update (wall)", t.wall_ms},
-            {"upload", renderer_->stats().upload_ms + frame_->method_upload_ms()},
-        };
-        auto gpu = renderer_->timer().latest();
-        debug_ui::pass_times_panel(cpu, gpu);
-        ImGui::Text("%u casters, %u triangles, %u silhouette edges, %u wedges", t.casters,
-                    t.triangles, t.silhouette_edges, t.wedges);
+        debug_ui::frame_passes_panel(*frame_);
         if (ImGui::Checkbox("glFinish pass timing (llvmpipe)", &finish_timing_))
             renderer_->timer().set_mode(finish_timing_ ? gpu::TimingMode::Finish
                                                        : gpu::TimingMode::TimerQuery);

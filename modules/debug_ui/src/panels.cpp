@@ -105,8 +105,11 @@ bool shadow_controls_panel(ShadowControls& c) {
     changed |= ImGui::Checkbox("wedge wireframe", &c.wedge_wireframe);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("silhouettes", &c.silhouettes);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("LI buffer", &c.li_buffer);
     changed |= ImGui::SliderFloat("light radius x", &c.radius_scale, 0.0f, 4.0f, "%.2f");
-    changed |= ImGui::SliderInt("lights", &c.light_count, c.min_lights, c.max_lights);
+    if (c.light_count_slider)
+        changed |= ImGui::SliderInt("lights", &c.light_count, c.min_lights, c.max_lights);
     return changed;
 }
 

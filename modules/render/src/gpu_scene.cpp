@@ -84,6 +84,7 @@ UploadStats GpuScene::sync(ecs::Registry& reg) {
             m.material = &g.model->materials[size_t(g.material)];
             m.base_color = texture_for(*g.model, m.material->base_color_texture);
         }
+        m.double_sided = m.material && m.material->double_sided;
         ++stats.meshes_uploaded;
     });
     std::erase_if(meshes_, [](const auto& kv) { return !kv.second.seen; });

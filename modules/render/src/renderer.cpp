@@ -2,6 +2,9 @@
 // and the LI array the shadow pass writes into.
 #include "penumbra/render/renderer.hpp"
 
+#include "light_spheres_pass.hpp"
+#include "sky_pass.hpp"
+
 #include "penumbra/core/check.hpp"
 #include "penumbra/core/clock.hpp"
 #include "penumbra/core/log.hpp"
@@ -32,6 +35,12 @@ Status Renderer::init(const RendererOptions& options) {
     if (!fwd) return fwd.error();
     depth_program_ = *depth;
     forward_program_ = *fwd;
+    auto sky = SkyPass::create(*shaders_);
+    if (!sky) return sky.error();
+    sky_ = std::move(*sky);
+    auto spheres = LightSpheresPass::create(*shaders_);
+    if (!spheres) return spheres.error();
+    light_spheres_ = std::move(*spheres);
     timer_.set_mode(options.timing);
     frame_ubo_ = gpu::Buffer::create(sizeof(FrameUniforms), nullptr);
     white_ = gpu::Texture::create_2d(GL_RGBA8, 1, 1);
@@ -75,9 +84,19 @@ void Renderer::create_targets() {
 }
 
 void Renderer::draw_meshes(const gpu::Program& program, bool with_materials) {
+    // World-space triangles are counter-clockwise seen from their front even under mirrored
+    // nodes (WorldGeometry::mirrored), so one front-face rule holds for every mesh.
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
     for (const auto& [e, m] : scene_.meshes()) {
         if (m.index_count == 0) continue;
+        const bool two_sided = m.double_sided || !options_.cull_single_sided;
+        if (two_sided)
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         if (with_materials) {
+            program.set("u_two_sided", two_sided);
             const assets::Material* mat = m.material;
             program.set("u_base_color", mat ? mat->base_color : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
             program.set("u_emissive", mat ? mat->emissive : glm::vec3(0.0f));
@@ -89,6 +108,7 @@ void Renderer::draw_meshes(const gpu::Program& program, bool with_materials) {
         m.vao.bind();
         glDrawElements(GL_TRIANGLES, GLsizei(m.index_count), GL_UNSIGNED_INT, nullptr);
     }
+    glDisable(GL_CULL_FACE); // the passes that follow set their own
 }
 
 void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera) {
@@ -130,7 +150,7 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_GREATER);
     glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE); // no culling: open meshes show their inner faces (two-sided)
+    glDisable(GL_CULL_FACE); // per mesh in draw_meshes (the material's doubleSided)
     glDisable(GL_FRAMEBUFFER_SRGB);
     frame_fbo_.clear_depth(0.0f);
     if (options_.depth_prepass) {
@@ -157,7 +177,6 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
     frame_fbo_.clear_color(0, glm::vec4(options_.clear_color, 1.0f));
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
     if (options_.depth_prepass) {
         glDepthFunc(GL_EQUAL);
         glDepthMask(GL_FALSE);
@@ -169,6 +188,9 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
     fp.use();
     li_.bind(1);
     draw_meshes(fp, true);
+    if (options_.sky) sky_->draw(*shaders_, *options_.sky);
+    if (options_.light_spheres.enabled)
+        light_spheres_->draw(*shaders_, lights_, options_.light_spheres);
     timer_.end();
 
     if (!overlays_.empty()) {

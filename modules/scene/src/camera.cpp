@@ -1,5 +1,7 @@
 #include "penumbra/scene/camera.hpp"
 
+#include "penumbra/scene/orbit.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -61,16 +63,7 @@ CameraView look_at(glm::vec3 eye, glm::vec3 target, const CameraParams& params, 
 }
 
 CameraView frame_bounds(const Aabb& bounds, const CameraParams& params, int width, int height) {
-    Aabb b = bounds.empty() ? Aabb{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
-    float radius = std::max(b.radius(), 1e-3f);
-    float aspect = float(std::max(width, 1)) / float(std::max(height, 1));
-    float half =
-        0.5f * std::min(params.yfov, 2.0f * std::atan(std::tan(params.yfov * 0.5f) * aspect));
-    float dist = radius / std::sin(half) * 1.05f;
-    glm::vec3 dir = glm::normalize(glm::vec3(0.6f, 0.55f, 1.0f));
-    CameraParams p = params;
-    p.znear = std::max(1e-4f, std::min(params.znear, dist * 0.01f));
-    return look_at(b.center() + dir * dist, b.center(), p, width, height);
+    return orbit_view(frame_orbit(bounds, params, width, height), params, width, height);
 }
 
 float near_radius(const CameraView& view) {

@@ -14,9 +14,11 @@ namespace penumbra::scene {
 void apply_light_overrides(ecs::Registry& reg, const std::string& what, const SceneOverrides& ov) {
     auto lights = lights_in_order(reg);
     const Aabb bounds = scene_bounds(reg);
-    int want = ov.light_count.value_or(std::max<int>(1, int(lights.size())));
+    int want = ov.light_count.value_or(lights.empty() ? ov.lights_when_none : int(lights.size()));
     want = std::clamp(want, 1, int(limits::kMaxLights));
-    if (lights.empty()) log::info("scene", "{}: no lights: adding a default spherical light", what);
+    if (lights.empty())
+        log::info("scene", "{}: no lights: adding {} default spherical light(s)", what,
+                  std::max(want, 1));
     // Default lights above the scene, spread around its centre.
     for (int i = int(lights.size()); i < want; ++i) {
         ecs::Entity e = reg.create();
@@ -51,18 +53,30 @@ void pick_camera(ecs::Registry& reg, const std::string& what, const std::string&
     }
 }
 
-Result<LoadedScene> load_scene_file(ecs::Registry& reg, const std::filesystem::path& file,
-                                    const std::string& camera_name, const SceneOverrides& ov) {
+Result<std::shared_ptr<const assets::Model>> import_scene_file(const std::filesystem::path& file) {
     assets::LoadReport report;
     auto model = assets::load_gltf(file, {}, &report);
     if (!model) return model.error();
+    return std::make_shared<const assets::Model>(std::move(*model));
+}
+
+LoadedScene place_scene(ecs::Registry& reg, std::shared_ptr<const assets::Model> model,
+                        const std::string& camera_name, const SceneOverrides& ov) {
     LoadedScene s;
-    s.model = std::make_shared<const assets::Model>(std::move(*model));
+    s.model = std::move(model);
+    const std::string what = s.model->source.string();
     s.instance = instantiate(reg, s.model); // also attaches the nodes' AnimationHints
     update_world_transforms(reg);
-    pick_camera(reg, file.string(), camera_name, s);
-    apply_light_overrides(reg, file.string(), ov);
+    pick_camera(reg, what, camera_name, s);
+    apply_light_overrides(reg, what, ov);
     return s;
+}
+
+Result<LoadedScene> load_scene_file(ecs::Registry& reg, const std::filesystem::path& file,
+                                    const std::string& camera_name, const SceneOverrides& ov) {
+    auto model = import_scene_file(file);
+    if (!model) return model.error();
+    return place_scene(reg, std::move(*model), camera_name, ov);
 }
 
 CameraView scene_view(ecs::Registry& reg, const LoadedScene& s, int width, int height) {

@@ -9,6 +9,7 @@
 #include "penumbra/core/file.hpp"
 #include "penumbra/core/log.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <new>
 #include <sstream>
@@ -30,6 +31,29 @@ std::string ImportContext::animation_label(int i) const {
 }
 
 namespace {
+
+constexpr const char* kInstancing = "EXT_mesh_gpu_instancing";
+
+// EXT_mesh_gpu_instancing is not supported: say per node exactly what is dropped.
+void instancing_warnings(const tinygltf::Model& gm, const std::string& file,
+                         std::vector<std::string>& warnings) {
+    for (size_t i = 0; i < gm.nodes.size(); ++i) {
+        const auto it = gm.nodes[i].extensions.find(kInstancing);
+        if (it == gm.nodes[i].extensions.end()) continue;
+        size_t count = 0;
+        const tinygltf::Value& attributes = it->second.Get("attributes");
+        if (attributes.IsObject())
+            for (const std::string& key : attributes.Keys()) {
+                const int a = attributes.Get(key).GetNumberAsInt();
+                if (a >= 0 && size_t(a) < gm.accessors.size())
+                    count = std::max(count, size_t(gm.accessors[size_t(a)].count));
+            }
+        warnings.push_back(fmt::format(
+            "{}: node {} '{}': {} is not supported: its {} instance transforms are dropped, so "
+            "the mesh is drawn and casts shadows once, at the node's own transform",
+            file, i, gm.nodes[i].name, kInstancing, count));
+    }
+}
 
 // File-system callbacks that only look next to the .gltf (tinygltf also tries the working
 // directory, which would make a load depend on where the program runs) and remember what was
@@ -130,7 +154,8 @@ Result<Model> load(const std::filesystem::path& path, const LoadOptions& options
                                file, e);
     std::string ignored;
     for (const std::string& e : gm.extensionsUsed)
-        if (!supported(e)) ignored += (ignored.empty() ? "" : ", ") + e;
+        if (!supported(e) && e != kInstancing) ignored += (ignored.empty() ? "" : ", ") + e;
+    instancing_warnings(gm, file, warnings);
     if (!ignored.empty())
         warnings.push_back(file + ": extensions used but not supported (ignored): " + ignored);
 

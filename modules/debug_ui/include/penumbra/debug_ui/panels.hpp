@@ -54,10 +54,12 @@ struct ShadowControls {
     bool falloff = true; // s' = 3s^2 - 2s^3 [§4.2]; on: the game's default (its README says why)
     bool wedge_wireframe = false; // ShadowDebugView
     bool silhouettes = false;
+    bool li_buffer = false;    // the LI buffer as the image (Renderer DebugView::LiBuffer)
     float radius_scale = 1.0f; // multiplies every light's radius
     int light_count = 3;
     int max_lights = 4;
     int min_lights = 1;
+    bool light_count_slider = true; // off: the runner edits its lights itself (the viewer)
 };
 // Returns true when something changed.
 bool shadow_controls_panel(ShadowControls& c);

@@ -23,6 +23,7 @@ struct GpuMesh {
     const assets::Material* material = nullptr;
     const gpu::Texture* base_color = nullptr;
     bool casts_shadows = true;
+    bool double_sided = false; // the material's (glTF's default material is single-sided)
     bool seen = false;
 };
 

@@ -13,9 +13,32 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace penumbra::render {
+
+class SkyPass;
+class LightSpheresPass;
+
+// The backdrop where nothing was drawn: a vertical gradient (and stars) instead of the flat
+// clear colour. Linear colours.
+struct Sky {
+    glm::vec3 zenith{0.0f}, horizon{0.0f}, nadir{0.0f}; // nadir: below the horizon
+    float stars = 0.0f;                                 // fraction of sky cells with a star
+};
+
+// Every frame light drawn as an emissive sphere of its radius (the frame's, scaled) with a
+// halo, so a player sees what lights them and how wide its penumbrae are. Drawn after shading,
+// never part of the scene's geometry: no shadow method sees it (a light inside a closed caster
+// would darken the world).
+struct LightSpheres {
+    bool enabled = false;
+    float min_radius = 0.0f;     // drawn at least this big (a point light's marker)
+    float glow_size = 2.5f;      // halo radius, in sphere radii (1: no halo)
+    float glow_strength = 0.35f; // halo brightness at the sphere's edge
+    int highlight = -1;          // index into the frame's lights drawn with a white halo
+};
 
 struct RendererOptions {
     int width = 1280, height = 720;
@@ -25,6 +48,11 @@ struct RendererOptions {
     gpu::TimingMode timing = gpu::TimingMode::TimerQuery;
     bool hot_reload = true;
     bool depth_prepass = true; // switch: shading with depth EQUAL against the pre-pass
+    // glTF doubleSided: false culls back faces and lights the front only; off, every mesh is
+    // drawn and lit two-sided.
+    bool cull_single_sided = true;
+    std::optional<Sky> sky; // none: the flat clear_color
+    LightSpheres light_spheres;
 };
 
 enum class DebugView : int { None = 0, LiBuffer = 1 };
@@ -80,6 +108,8 @@ private:
 
     RendererOptions options_;
     std::unique_ptr<gpu::ShaderLibrary> shaders_;
+    std::unique_ptr<SkyPass> sky_;
+    std::unique_ptr<LightSpheresPass> light_spheres_;
     gpu::ProgramHandle depth_program_, forward_program_;
     gpu::PassTimer timer_;
     GpuScene scene_;

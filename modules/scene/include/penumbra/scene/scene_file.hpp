@@ -1,6 +1,6 @@
-// Loading a scene file for the programs that render one (flythrough, comparison, soak): import,
-// instantiate, pick the named camera (or frame the bounds and say so), add default spherical
-// lights when the file has too few, apply light overrides (DESIGN's conventions).
+// Loading a scene file for the programs that render one (flythrough, comparison, soak, viewer):
+// import, instantiate, pick the named camera (or frame the bounds and say so), add default
+// spherical lights when the file has too few, apply light overrides (DESIGN's conventions).
 #pragma once
 
 #include "penumbra/assets/model.hpp"
@@ -25,6 +25,7 @@ struct LoadedScene {
 struct SceneOverrides {
     std::optional<int> light_count;    // use the first N lights (adding defaults up to N)
     std::optional<float> light_radius; // every light's sphere radius
+    int lights_when_none = 1;          // default lights added to a file that has none
 };
 
 // Keeps the first N lights (adding default ones above the scene when there are fewer) and
@@ -36,6 +37,14 @@ void apply_light_overrides(ecs::Registry& reg, const std::string& what,
 void pick_camera(ecs::Registry& reg, const std::string& what, const std::string& camera_name,
                  LoadedScene& s);
 
+// Reads the file into a model (nothing is touched on failure: a viewer keeps what it shows).
+Result<std::shared_ptr<const assets::Model>> import_scene_file(const std::filesystem::path& file);
+
+// Instantiates an imported model into the registry with its camera and lights.
+LoadedScene place_scene(ecs::Registry& reg, std::shared_ptr<const assets::Model> model,
+                        const std::string& camera_name, const SceneOverrides& overrides);
+
+// import_scene_file() then place_scene().
 Result<LoadedScene> load_scene_file(ecs::Registry& reg, const std::filesystem::path& file,
                                     const std::string& camera_name,
                                     const SceneOverrides& overrides);

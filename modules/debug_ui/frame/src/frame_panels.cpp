@@ -1,0 +1,57 @@
+#include "penumbra/debug_ui/frame_panels.hpp"
+
+#include "penumbra/shadow/method.hpp"
+
+#include <imgui.h>
+
+namespace penumbra::debug_ui {
+
+std::vector<std::string> shadow_method_choices(int samples) {
+    // The parser's list reads "a, b, c or d".
+    std::string names(shadow::kShadowMethodNames);
+    for (size_t at; (at = names.find(" or ")) != std::string::npos;)
+        names.replace(at, 4, ", ");
+    std::vector<std::string> out;
+    size_t begin = 0;
+    while (begin <= names.size()) {
+        size_t end = names.find(", ", begin);
+        std::string name = names.substr(begin, end == std::string::npos ? end : end - begin);
+        if (name.ends_with(":N")) name.replace(name.size() - 1, 1, std::to_string(samples));
+        if (!name.empty() && shadow::parse_shadow_method(name)) out.push_back(name);
+        if (end == std::string::npos) break;
+        begin = end + 2;
+    }
+    return out;
+}
+
+Status apply_shadow_controls(const ShadowControls& c, pipeline::FramePipeline& frame) {
+    auto method = shadow::parse_shadow_method(c.method);
+    if (!method) return method.error();
+    auto& li = frame.li();
+    li.falloff = c.falloff;
+    li.mode = c.li_mode == LiModeChoice::Mix ? shadow::LiMode::Mix : shadow::LiMode::PerLight;
+    frame.set_radius_scale(c.radius_scale);
+    if (auto s = frame.set_method(*method); !s) return s;
+    frame.set_debug_overlay(c.wedge_wireframe, c.silhouettes);
+    frame.renderer().set_debug_view(c.li_buffer ? render::DebugView::LiBuffer
+                                                : render::DebugView::None);
+    return {};
+}
+
+void frame_passes_panel(pipeline::FramePipeline& frame) {
+    auto& f = frame;
+    const auto& t = frame.shadows().timings();
+    const std::vector<CpuTime> cpu = {
+        {"skinning", f.skinning().stats().ms},
+        {"silhouettes (sum of jobs)", t.silhouette_ms},
+        {"wedges (sum of jobs)", t.wedge_ms},
+        {"shadow update (wall)", t.wall_ms},
+        {"upload", f.renderer().stats().upload_ms + frame.method_upload_ms()},
+    };
+    auto gpu = f.renderer().timer().latest();
+    pass_times_panel(cpu, gpu);
+    ImGui::Text("%u casters, %u triangles, %u silhouette edges, %u wedges", t.casters, t.triangles,
+                t.silhouette_edges, t.wedges);
+}
+
+} // namespace penumbra::debug_ui
