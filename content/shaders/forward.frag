@@ -19,6 +19,7 @@ uniform float u_metallic;
 uniform float u_roughness;
 uniform bool u_has_base_color_tex;
 uniform bool u_two_sided; // glTF doubleSided (back faces are culled otherwise)
+uniform vec3 u_rim;       // edge glow, unlit and unshadowed (WorldGeometry::rim)
 
 float li_layer(int layer) {
     float li = texelFetch(u_li, ivec3(gl_FragCoord.xy, layer), 0).r;
@@ -47,7 +48,8 @@ void main() {
     }
     if (mode == VIS_MIX) direct *= li_layer(PENUMBRA_MAX_LIGHTS);
 
-    vec3 color = direct + u_ambient.rgb * s.albedo + u_emissive;
+    float edge = 1.0 - max(dot(s.normal, v), 0.0);
+    vec3 color = direct + u_ambient.rgb * s.albedo + u_emissive + u_rim * (edge * edge * edge);
     int debug_view = u_counts.z;
     if (debug_view == 1) { // the LI buffer as an image (mix, or light 0 in per-light mode)
         float li = mode == VIS_PER_LIGHT ? li_layer(0) : li_layer(PENUMBRA_MAX_LIGHTS);

@@ -133,6 +133,9 @@ int Game::setup() {
     auto& reg = app_->registry();
     scene::instantiate(reg, level_model_);
     hero_ = scene::instantiate(reg, hero_model_);
+    // A cool moonlit rim keeps the hero readable on the dark field, in shadow too.
+    for (ecs::Entity g : reg.get<scene::SceneInstance>(hero_).geometry)
+        reg.get<scene::WorldGeometry>(g).rim = glm::vec3(0.35f, 0.45f, 0.6f);
     animation::Animator anim;
     for (int c : {clip_idle_, clip_walk_, clip_run_})
         anim.clips.push_back(animation::ClipState{c, 0.0f, 1.0f, true});
@@ -162,7 +165,7 @@ int Game::setup() {
     ro.sky = render::Sky{.zenith = {0.004f, 0.006f, 0.022f},
                          .horizon = {0.035f, 0.04f, 0.075f},
                          .nadir = {0.01f, 0.012f, 0.02f},
-                         .stars = 0.22f};
+                         .stars = 0.07f};
     // The orbs: what burns the player, as wide as their penumbrae (never casters).
     ro.light_spheres.enabled = true;
     finish_timing_ = app_->context().renderer_string().find("llvmpipe") != std::string::npos;

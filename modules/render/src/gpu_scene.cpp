@@ -49,6 +49,7 @@ UploadStats GpuScene::sync(ecs::Registry& reg) {
         GpuMesh& m = meshes_[e];
         m.seen = true;
         m.casts_shadows = g.casts_shadows;
+        m.rim = g.rim;
         if (m.version == g.version && m.topology_version == g.topology_version) return;
         bool rebind = !m.vao;
         rebind |= upload(m.positions, g.positions, stats.bytes_uploaded);

@@ -97,6 +97,7 @@ void Renderer::draw_meshes(const gpu::Program& program, bool with_materials) {
             glEnable(GL_CULL_FACE);
         if (with_materials) {
             program.set("u_two_sided", two_sided);
+            program.set("u_rim", m.rim);
             const assets::Material* mat = m.material;
             program.set("u_base_color", mat ? mat->base_color : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
             program.set("u_emissive", mat ? mat->emissive : glm::vec3(0.0f));

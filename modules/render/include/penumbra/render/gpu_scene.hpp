@@ -24,6 +24,7 @@ struct GpuMesh {
     const gpu::Texture* base_color = nullptr;
     bool casts_shadows = true;
     bool double_sided = false; // the material's (glTF's default material is single-sided)
+    glm::vec3 rim{0.0f};       // WorldGeometry::rim
     bool seen = false;
 };
 

@@ -81,6 +81,9 @@ struct WorldGeometry {
     bool mirrored = false;
     bool casts_shadows = true;
     bool dynamic = false; // rewritten every frame (skinned)
+    // A view-dependent edge glow the renderer adds unlit and unshadowed (linear colour; 0: none),
+    // so a character stays readable against a dark ground at night.
+    glm::vec3 rim{0.0f};
 };
 
 // Marks a WorldGeometry that skinning or morphing rewrites each frame from the model's rest data.
