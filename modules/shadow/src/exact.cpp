@@ -251,14 +251,7 @@ float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
     return float(lit / total);
 }
 
-namespace {
-
-// The region from which edge a -> b can hide part of the light, as a wedge [§4.1's planes]: the
-// two planes through the edge tangent to the sphere, and at each end a plane through the end
-// that leaves the sphere outside and the other end inside (every point y + t(y - q), y on the
-// edge, q on the sphere, t > 0, lies inside them). False where no such planes exist (the edge's
-// line passes through the light, or the edge points into the light).
-bool influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& w) {
+bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& w) {
     const glm::vec3 c = light.centre;
     const glm::vec3 along = b - a;
     const float len = glm::length(along);
@@ -290,6 +283,31 @@ bool influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& 
     return side(a, w.edge_dir, w.left) && side(b, -w.edge_dir, w.right);
 }
 
+namespace {
+
+// The influence hull of one edge cut to the receivers' box; false when it stays unbounded.
+bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 lo, glm::vec3 hi,
+                    Wedge& w, WedgeHull& hull) {
+    if (!glm::all(glm::lessThanEqual(lo, hi))) return false;
+    if (!exact_influence_wedge(glm::vec3(e.a), glm::vec3(e.b), light, w)) return false;
+    if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, lo, hi)) return false;
+    for (uint32_t v = 0; v < hull.vertex_count; ++v)
+        if (hull.vertices[v].w == 0.0f) return false;
+    return true;
+}
+
+
+// Tiles [x0, y0, x1, y1) covering an NDC rectangle.
+glm::ivec4 tile_rect(glm::vec2 lo, glm::vec2 hi, int width, int height, int tile) {
+    const glm::vec2 size{float(width), float(height)};
+    const glm::vec2 plo = (lo * 0.5f + 0.5f) * size, phi = (hi * 0.5f + 0.5f) * size;
+    const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
+    return {std::clamp(int(std::floor(plo.x / float(tile))), 0, tx),
+            std::clamp(int(std::floor(plo.y / float(tile))), 0, ty),
+            std::clamp(int(std::floor(phi.x / float(tile))) + 1, 0, tx),
+            std::clamp(int(std::floor(phi.y / float(tile))) + 1, 0, ty)};
+}
+
 // The tile rectangle of a convex hull's vertices; false when a vertex is at or behind the eye
 // (the caller takes the whole screen).
 bool screen_rect(const WedgeHull& hull, const glm::mat4& view_proj, int width, int height, int tile,
@@ -302,17 +320,73 @@ bool screen_rect(const WedgeHull& hull, const glm::mat4& view_proj, int width, i
         lo = glm::min(lo, ndc);
         hi = glm::max(hi, ndc);
     }
-    const glm::vec2 size{float(width), float(height)};
-    const glm::vec2 plo = (lo * 0.5f + 0.5f) * size, phi = (hi * 0.5f + 0.5f) * size;
-    const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
-    rect.x = std::clamp(int(std::floor(plo.x / float(tile))), 0, tx);
-    rect.y = std::clamp(int(std::floor(plo.y / float(tile))), 0, ty);
-    rect.z = std::clamp(int(std::floor(phi.x / float(tile))) + 1, 0, tx);
-    rect.w = std::clamp(int(std::floor(phi.y / float(tile))) + 1, 0, ty);
+    rect = tile_rect(lo, hi, width, height, tile);
     return true;
 }
 
 } // namespace
+
+bool exact_screen_bounds(const GpuExactEdge& edge, const ShadowLight& light, glm::vec3 lo,
+                         glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
+                         glm::vec2& ndc_max, bool& empty) {
+    empty = false;
+    if (!glm::all(glm::lessThanEqual(lo, hi))) return false;
+    const glm::vec3 a(edge.a), b(edge.b), c = light.centre;
+    const glm::vec3 ab = b - a;
+    const float len2 = glm::dot(ab, ab);
+    const float s = len2 > 0.0f ? std::clamp(glm::dot(c - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+    const float gap = glm::length(a + s * ab - c) - light.radius;
+    if (!(gap > 1e-4f * light.radius + 1e-6f)) return false; // through the light
+    float far = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+        far = std::max({far, glm::length(corner - a), glm::length(corner - b)});
+    }
+    const float t = far / gap;
+    glm::vec3 wlo = glm::min(glm::min(a, b), glm::min(a + t * (a - c), b + t * (b - c)));
+    glm::vec3 whi = glm::max(glm::max(a, b), glm::max(a + t * (a - c), b + t * (b - c)));
+    wlo = glm::max(wlo - t * light.radius, lo);
+    whi = glm::min(whi + t * light.radius, hi);
+    if (!glm::all(glm::lessThanEqual(wlo, whi))) {
+        empty = true;
+        return true;
+    }
+    ndc_min = glm::vec2(1e30f), ndc_max = glm::vec2(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec4 clip = view_proj * glm::vec4((i & 1) ? whi.x : wlo.x,
+                                                     (i & 2) ? whi.y : wlo.y,
+                                                     (i & 4) ? whi.z : wlo.z, 1.0f);
+        if (!(clip.w > 1e-6f)) return false;
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        ndc_min = glm::min(ndc_min, ndc);
+        ndc_max = glm::max(ndc_max, ndc);
+    }
+    return true;
+}
+
+void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
+                       glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
+                       float near_radius, ExactHulls& out) {
+    Wedge w;
+    WedgeHull hull;
+    for (size_t i = 0; i < edges.size(); ++i) {
+        if (!influence_hull(edges[i], light, receivers_min, receivers_max, w, hull)) {
+            out.unbounded.push_back(uint32_t(i));
+            continue;
+        }
+        const bool near = plane_at(w.front, eye) <= near_radius &&
+                          plane_at(w.back, eye) <= near_radius &&
+                          plane_at(w.left, eye) <= near_radius &&
+                          plane_at(w.right, eye) <= near_radius;
+        const uint32_t base = uint32_t(out.vertices.size());
+        for (uint32_t v = 0; v < hull.vertex_count; ++v)
+            out.vertices.push_back({.position = hull.vertices[v], .wedge = uint32_t(i)});
+        std::vector<uint32_t>& idx = near ? out.near_indices : out.far_indices;
+        for (uint32_t t = 0; t < hull.triangle_count; ++t)
+            for (int k = 0; k < 3; ++k)
+                idx.push_back(base + hull.triangles[t][k]);
+    }
+}
 
 void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& light,
                      glm::vec3 receivers_min, glm::vec3 receivers_max, const glm::mat4& view_proj,
@@ -331,13 +405,15 @@ void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& lig
         glm::ivec4& rect = out.rects[i];
         rect = everywhere;
         if (!box) continue;
-        if (!influence_wedge(glm::vec3(edges[i].a), glm::vec3(edges[i].b), light, w)) continue;
-        if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, receivers_min, receivers_max))
+        if (!influence_hull(edges[i], light, receivers_min, receivers_max, w, hull)) {
+            glm::vec2 lo, hi;
+            bool empty = false;
+            if (exact_screen_bounds(edges[i], light, receivers_min, receivers_max, view_proj, lo,
+                                    hi, empty))
+                rect = empty ? glm::ivec4(0) : tile_rect(lo, hi, width, height, tile);
             continue;
-        bool finite = true;
-        for (uint32_t v = 0; v < hull.vertex_count; ++v)
-            finite = finite && hull.vertices[v].w != 0.0f;
-        if (!finite || !screen_rect(hull, view_proj, width, height, tile, rect)) rect = everywhere;
+        }
+        if (!screen_rect(hull, view_proj, width, height, tile, rect)) rect = everywhere;
     }
     // Counting sort by tile: counts, prefix sums, fill.
     for (const glm::ivec4& r : out.rects)

@@ -38,6 +38,9 @@ void reset_frame(FrameShadows& f, glm::vec3 eye) {
     f.quad_vertices.clear();
     f.silhouette_lines.clear();
     f.exact_edges.clear();
+    f.exact_vertices.clear();
+    f.exact_indices.clear();
+    f.exact_unbounded.clear();
     f.eye = eye;
 }
 
@@ -80,6 +83,38 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
     // The clear value: the camera's hard shadow-volume count (li_eval.hpp); each pixel adds its
     // wedges' quad crossings and corrections.
     range.eye_li = li::li_clear_value(caps);
+}
+
+// Appends one light's exact-edge hulls and unbounded edges, edge indices made local to the
+// light (its casters' edges are concatenated from range.exact_first).
+void merge_exact_hulls(const LightShadow& light, ShadowFrame& frame, LightShadowRange& range) {
+    FrameShadows& f = frame.merged;
+    range.exact_unbounded_first = uint32_t(f.exact_unbounded.size());
+    uint32_t edge_base = 0;
+    std::vector<uint32_t>& vertex_base = frame.vertex_base; // per caster
+    vertex_base.clear();
+    for (const CasterShadow& cs : light.casters) {
+        vertex_base.push_back(uint32_t(f.exact_vertices.size()));
+        for (GpuWedgeVertex v : cs.exact_hulls.vertices) {
+            v.wedge += edge_base;
+            f.exact_vertices.push_back(v);
+        }
+        for (uint32_t e : cs.exact_hulls.unbounded)
+            f.exact_unbounded.push_back(e + edge_base);
+        edge_base += uint32_t(cs.exact_edges.size());
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+        const uint32_t first = uint32_t(f.exact_indices.size());
+        for (size_t c = 0; c < light.casters.size(); ++c) {
+            const ExactHulls& h = light.casters[c].exact_hulls;
+            for (uint32_t i : pass == 0 ? h.far_indices : h.near_indices)
+                f.exact_indices.push_back(i + vertex_base[c]);
+        }
+        const uint32_t count = uint32_t(f.exact_indices.size()) - first;
+        (pass == 0 ? range.exact_far_first : range.exact_near_first) = first;
+        (pass == 0 ? range.exact_far_count : range.exact_near_count) = count;
+    }
+    range.exact_unbounded_count = uint32_t(f.exact_unbounded.size()) - range.exact_unbounded_first;
 }
 
 // Appends one light's hull vertices (wedge index made global) and its triangles: far hulls
@@ -127,6 +162,7 @@ void merge_frame(const ShadowView& view, ShadowFrame& frame) {
         LightShadowRange range;
         range.light = light.light;
         merge_light_wedges(light, frame.merged, range, t);
+        merge_exact_hulls(light, frame, range);
         merge_light_hulls(light, view, frame, range);
         t.silhouette_edges += range.silhouette_edges;
         t.wedges += range.wedge_count;
@@ -175,8 +211,12 @@ void run_pair_shadow_job(const PairShadowJob& job) {
         out.eye_caps = cap_crossings(caster, out.lit, out.light_inside, job.light.centre, job.eye);
     }
     out.exact_edges.clear();
-    if (st.build_exact)
+    out.exact_hulls.clear();
+    if (st.build_exact) {
         potential_silhouette_edges(adj, caster.positions, *job.planes, job.light, out.exact_edges);
+        build_exact_hulls(out.exact_edges, job.light, st.wedges.receivers_min,
+                          st.wedges.receivers_max, job.eye, job.near_radius, out.exact_hulls);
+    }
     out.volume.clear();
     if (st.build_volumes)
         append_shadow_volume(adj, caster.positions, out.lit, out.light_inside, out.silhouette,
@@ -218,6 +258,7 @@ void build_shadow_frame(JobSystem& jobs, std::span<const ShadowCaster> casters,
         job.planes = &frame.planes[c];
         job.light = lights[l];
         job.eye = view.eye;
+        job.near_radius = view.near_radius;
         job.settings = &settings;
         job.scratch = &frame.scratch[i];
         job.output = &frame.lights[l].casters[c];

@@ -10,6 +10,29 @@
 
 namespace penumbra::shadow {
 
+namespace {
+
+template <class T>
+void upload_to(gpu::Buffer& buffer, const std::vector<T>& data) {
+    if (data.empty()) return;
+    buffer.ensure_capacity(data.size() * sizeof(T));
+    buffer.update(0, std::span<const T>(data));
+}
+
+int sample_count(const LiSettings& li) {
+    return std::clamp(li.exact_samples / 32 * 32, kExactMinSamples, kExactMaxSamples);
+}
+
+void draw_indices(uint32_t first, uint32_t count) {
+    glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(size_t(first) * sizeof(uint32_t)));
+}
+
+// The list store's header, as exact_list.frag declares it: count, capacity, then the nodes.
+constexpr size_t kNodesHeader = 2 * sizeof(uint32_t);
+
+} // namespace
+
 ExactLiPass::ExactLiPass(const FrameShadows& frame, const LiSettings& li, ExactPassOptions options)
     : frame_(frame), li_(li), options_(options) {}
 
@@ -18,20 +41,24 @@ render::VisibilityMode ExactLiPass::mode() const {
 }
 
 Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
-    if (resolve_program_.valid()) return {};
+    const int words = sample_count(li_) / 32;
+    const bool tiles = options_.accumulation == ExactAccumulation::Tiles;
+    if (resolve_program_.valid() && program_words_ == words &&
+        program_accumulation_ == options_.accumulation)
+        return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
     if (!q) return q.error();
-    auto r = shaders.load("exact_resolve", {"fullscreen.vert", "shadow/exact_resolve.frag"});
+    auto l = shaders.load("exact_list", {"shadow/exact_hull.vert", "shadow/exact_list.frag"});
+    if (!l) return l.error();
+    std::vector<std::string> defines{fmt::format("EXACT_WORDS {}", words)};
+    if (tiles) defines.push_back("EXACT_TILES");
+    auto r = shaders.load(fmt::format("exact_resolve_{}{}", words, tiles ? "_tiles" : ""),
+                          {"fullscreen.vert", "shadow/exact_resolve.frag"}, defines);
     if (!r) return r.error();
-    quad_program_ = *q, resolve_program_ = *r;
+    quad_program_ = *q, list_program_ = *l, resolve_program_ = *r;
+    program_words_ = words;
+    program_accumulation_ = options_.accumulation;
     return {};
-}
-
-template <class T>
-void upload_to(gpu::Buffer& buffer, const std::vector<T>& data) {
-    if (data.empty()) return;
-    buffer.ensure_capacity(data.size() * sizeof(T));
-    buffer.update(0, std::span<const T>(data));
 }
 
 void ExactLiPass::upload() {
@@ -45,7 +72,22 @@ void ExactLiPass::upload() {
         }
         quads_.update(0, std::span<const glm::vec4>(f.quad_vertices));
     }
-    const int n = std::clamp(li_.exact_samples / 32 * 32, kExactMinSamples, kExactMaxSamples);
+    if (options_.accumulation == ExactAccumulation::Lists && !f.exact_vertices.empty()) {
+        bool fresh = hull_vertices_.ensure_capacity(f.exact_vertices.size() * sizeof(GpuWedgeVertex));
+        hull_vertices_.update(0, std::span<const GpuWedgeVertex>(f.exact_vertices));
+        if (!f.exact_indices.empty()) {
+            fresh |= hull_indices_.ensure_capacity(f.exact_indices.size() * sizeof(uint32_t));
+            hull_indices_.update(0, std::span<const uint32_t>(f.exact_indices));
+        }
+        if (fresh || !hull_vao_) {
+            hull_vao_ = gpu::VertexArray::create();
+            hull_vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
+            hull_vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
+            hull_vao_.vertex_buffer(0, hull_vertices_, 0, sizeof(GpuWedgeVertex));
+            if (hull_indices_) hull_vao_.index_buffer(hull_indices_);
+        }
+    }
+    const int n = sample_count(li_);
     if (pattern_samples_ != n) {
         std::vector<glm::vec2> pattern(static_cast<size_t>(n));
         for (int k = 0; k < n; ++k)
@@ -54,6 +96,25 @@ void ExactLiPass::upload() {
         pattern_samples_ = n;
     }
     if (!empty_vao_) empty_vao_ = gpu::VertexArray::create();
+    if (!unbounded_) upload_to(unbounded_, std::vector<uint32_t>{0}); // bound, never read
+}
+
+void ExactLiPass::ensure_targets(render::FrameContext& ctx) {
+    const int w = ctx.depth.width(), h = ctx.depth.height();
+    if (!hard_ || hard_.width() != w || hard_.height() != h) {
+        hard_ = gpu::Texture::create_2d(GL_R32F, w, h);
+        hard_.set_filter(GL_NEAREST, GL_NEAREST);
+        hard_fbo_ = gpu::Framebuffer::create();
+        hard_fbo_.attach_color(0, hard_);
+        hard_fbo_.attach_depth(ctx.depth);
+        heads_ = gpu::Texture::create_2d(GL_R32UI, w, h);
+    }
+    // Room for 8 edges per pixel to begin with; check_list_overflow grows it.
+    const uint32_t want = std::max(node_capacity_, uint32_t(w) * uint32_t(h) * 8u);
+    if (!nodes_ || want > node_capacity_) {
+        node_capacity_ = want;
+        nodes_ = gpu::Buffer::create(kNodesHeader + size_t(want) * 2 * sizeof(uint32_t));
+    }
 }
 
 // The light's hard count from its centre into hard_: the camera's count (eye_li = 1 - caps) plus
@@ -78,10 +139,88 @@ void ExactLiPass::hard_count(render::FrameContext& ctx, const LightShadowRange& 
     quad_vao_.bind();
     glDrawArrays(GL_TRIANGLES, GLint(r.quad_first), GLsizei(r.quad_count));
     glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_BLEND);
 }
 
-void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
-                          gpu::Framebuffer& target, float scale, float mix_scale) {
+// Per-pixel lists of the edges that matter there: heads cleared, the store's count reset, the
+// influence hulls rasterized (far ones' front faces against the scene depth, near ones' back
+// faces without it).
+void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange& r) {
+    const uint32_t empty = ~0u;
+    heads_.clear(&empty, GL_RED_INTEGER, GL_UNSIGNED_INT);
+    const uint32_t header[2] = {0u, node_capacity_};
+    nodes_.update(0, std::span<const uint32_t>(header, 2));
+    // Edges without a hull: a screen rectangle bounding their region (drawn like near hulls), or,
+    // where none bounds it, every pixel's visit in the resolve.
+    rect_vertices_.clear();
+    everywhere_.clear();
+    const glm::mat4 inv = ctx.camera.inv_view_proj;
+    for (uint32_t i = 0; i < r.exact_unbounded_count; ++i) {
+        const uint32_t e = frame_.exact_unbounded[r.exact_unbounded_first + i];
+        glm::vec2 lo, hi;
+        bool none = false;
+        if (!exact_screen_bounds(frame_.exact_edges[r.exact_first + e], r.light,
+                                 frame_.receivers_min, frame_.receivers_max, ctx.camera.view_proj,
+                                 lo, hi, none)) {
+            everywhere_.push_back(e);
+            continue;
+        }
+        if (none) continue;
+        lo = glm::max(lo, glm::vec2(-1.0f)), hi = glm::min(hi, glm::vec2(1.0f));
+        if (!(lo.x < hi.x && lo.y < hi.y)) continue;
+        auto corner = [&](float x, float y) {
+            return GpuWedgeVertex{.position = inv * glm::vec4(x, y, 1.0f, 1.0f), .wedge = e};
+        };
+        rect_vertices_.insert(rect_vertices_.end(),
+                              {corner(lo.x, lo.y), corner(hi.x, lo.y), corner(hi.x, hi.y),
+                               corner(lo.x, lo.y), corner(hi.x, hi.y), corner(lo.x, hi.y)});
+    }
+    everywhere_count_ = uint32_t(everywhere_.size());
+    if (everywhere_.empty()) everywhere_.push_back(0); // bound, never read (count 0)
+    upload_to(unbounded_, everywhere_);
+    if (r.exact_far_count + r.exact_near_count == 0 && rect_vertices_.empty()) return;
+    const gpu::Program& lp = ctx.shaders.get(list_program_);
+    lp.use();
+    lp.set("u_light", glm::vec4(r.light.centre, r.light.radius));
+    lp.set("u_edge_first", unsigned(r.exact_first));
+    heads_.bind_image(0, GL_READ_WRITE);
+    nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
+    hard_fbo_.bind_and_viewport();
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_DEPTH_CLAMP);
+    glEnable(GL_CULL_FACE);
+    hull_vao_.bind();
+    if (r.exact_far_count && !getenv("EXACT_NOFAR")) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glCullFace(GL_BACK);
+        draw_indices(r.exact_far_first, r.exact_far_count);
+    }
+    if (r.exact_near_count) {
+        glDisable(GL_DEPTH_TEST);
+        glCullFace(GL_FRONT);
+        draw_indices(r.exact_near_first, r.exact_near_count);
+    }
+    glDisable(GL_CULL_FACE);
+    if (!rect_vertices_.empty()) {
+        if (rects_.ensure_capacity(rect_vertices_.size() * sizeof(GpuWedgeVertex)) || !rect_vao_) {
+            rect_vao_ = gpu::VertexArray::create();
+            rect_vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
+            rect_vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
+            rect_vao_.vertex_buffer(0, rects_, 0, sizeof(GpuWedgeVertex));
+        }
+        rects_.update(0, std::span<const GpuWedgeVertex>(rect_vertices_));
+        glDisable(GL_DEPTH_TEST);
+        rect_vao_.bind();
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(rect_vertices_.size()));
+    }
+    glDisable(GL_DEPTH_CLAMP);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void ExactLiPass::bin_tiles(render::FrameContext& ctx, const LightShadowRange& r) {
     Stopwatch bin;
     const std::span<const GpuExactEdge> edges(frame_.exact_edges.data() + r.exact_first,
                                               r.exact_count);
@@ -92,24 +231,34 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     stats_.bin_entries += tiles_.items.size();
     Stopwatch up;
     upload_to(tile_first_, tiles_.offsets);
-    if (tiles_.items.empty()) tiles_.items.push_back(0); // never read: offsets are all 0
+    if (tiles_.items.empty()) tiles_.items.push_back(0); // bound, never read: offsets are 0
     upload_to(tile_items_, tiles_.items);
     stats_.upload_ms += up.elapsed_ms();
+}
 
+void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
+                          gpu::Framebuffer& target, float scale, float mix_scale) {
     target.bind_and_viewport();
     const gpu::Program& p = ctx.shaders.get(resolve_program_);
     p.use();
     p.set("u_light", glm::vec4(r.light.centre, r.light.radius));
     p.set("u_edge_first", unsigned(r.exact_first));
-    p.set("u_tile", tiles_.tile);
-    p.set("u_tiles_x", tiles_.tiles_x);
-    p.set("u_words", pattern_samples_ / 32);
+    p.set("u_unbounded_first", 0u);
+    p.set("u_unbounded_count", everywhere_count_);
     p.set("u_closed_form", li_.exact_closed_form);
     p.set("u_scale", scale);
     p.set("u_mix_scale", mix_scale);
+    if (options_.accumulation == ExactAccumulation::Tiles) {
+        p.set("u_tile", tiles_.tile);
+        p.set("u_tiles_x", tiles_.tiles_x);
+        tile_first_.bind_base(GL_SHADER_STORAGE_BUFFER, 5);
+        tile_items_.bind_base(GL_SHADER_STORAGE_BUFFER, 9);
+    } else {
+        heads_.bind_image(0, GL_READ_ONLY);
+        nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
+    }
     if (edges_) edges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
-    tile_first_.bind_base(GL_SHADER_STORAGE_BUFFER, 5);
-    tile_items_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
+    unbounded_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
     pattern_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
     depth_copy_.texture().bind(2);
     hard_.bind(3);
@@ -119,10 +268,26 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     glBlendFunc(GL_ONE, GL_ONE);
     empty_vao_.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
+}
+
+// The lists' node count of the light just drawn: past the store's capacity, the lists lost
+// edges this frame (said once) and the store grows for the next.
+void ExactLiPass::check_list_overflow() {
+    uint32_t count = 0;
+    nodes_.read(0, std::as_writable_bytes(std::span<uint32_t>(&count, 1)));
+    stats_.list_nodes = std::max(stats_.list_nodes, count);
+    if (count > node_capacity_) {
+        log::warn("shadow", "exact: {} list entries for a store of {}; growing it (this frame "
+                            "lost edges)", count, node_capacity_);
+        node_capacity_ = count + count / 4;
+        nodes_ = {};
+    }
 }
 
 void ExactLiPass::execute(render::FrameContext& ctx) {
     if (program_failed_) return;
+    if (getenv("EXACT_TILES")) options_.accumulation = ExactAccumulation::Tiles;
     if (auto s = ensure_programs(ctx.shaders); !s) {
         log::error("shadow", "{}", s.error().message);
         program_failed_ = true;
@@ -134,18 +299,12 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     upload();
     stats_.upload_ms = up.elapsed_ms();
     depth_copy_.update(ctx);
-    const int w = ctx.depth.width(), h = ctx.depth.height();
-    if (!hard_ || hard_.width() != w || hard_.height() != h) {
-        hard_ = gpu::Texture::create_2d(GL_R32F, w, h);
-        hard_.set_filter(GL_NEAREST, GL_NEAREST);
-        hard_fbo_ = gpu::Framebuffer::create();
-        hard_fbo_.attach_color(0, hard_);
-        hard_fbo_.attach_depth(ctx.depth);
-    }
+    ensure_targets(ctx);
     glDisable(GL_FRAMEBUFFER_SRGB);
     const size_t n = frame_.lights.size();
     const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
     const bool per_light = li_.mode != LiMode::Mix, mix = li_.mode != LiMode::PerLight;
+    const bool lists = options_.accumulation == ExactAccumulation::Lists;
     if (mix) {
         ctx.li_fbos[render::kMixLayer].bind_and_viewport();
         ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(n > 0 ? 0.0f : 255.0f));
@@ -155,6 +314,10 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
         hard_count(ctx, r);
+        if (lists)
+            build_lists(ctx, r);
+        else
+            bin_tiles(ctx, r);
         gpu::Framebuffer* target = &ctx.li_fbos[render::kMixLayer];
         if (per_light && mix) {
             // One resolve into two targets. Rebuilt each frame: never stale when the renderer
@@ -170,13 +333,18 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
             ctx.li_fbos[k].bind_and_viewport();
             ctx.li_fbos[k].clear_color(0, glm::vec4(0.0f));
         }
-        resolve(ctx, r, *target, per_light ? 255.0f : mix_scale, per_light && mix ? mix_scale : 0.0f);
+        resolve(ctx, r, *target, per_light ? 255.0f : mix_scale,
+                per_light && mix ? mix_scale : 0.0f);
+        if (lists) check_list_overflow();
         ctx.timer.end();
     }
-    glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
+    if (getenv("EXACT_DEBUG"))
+        log::info("shadow", "exact: everywhere {} edges {} unbounded {} bins {} nodes {} bin_ms {:.2f} upload {:.2f}", everywhere_count_, frame_.exact_unbounded.size(),
+                  stats_.edges, stats_.bin_entries, stats_.list_nodes, stats_.bin_ms,
+                  stats_.upload_ms);
 }
 
 } // namespace penumbra::shadow

@@ -95,6 +95,44 @@ float exact_visibility(glm::vec3 p, const ShadowLight& light, std::span<const Gp
 float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
                                  std::span<const ShadowCaster> casters, int samples);
 
+// The region from which edge a -> b can hide part of the light, as a wedge [§4.1's planes]: the
+// two planes through the edge tangent to the sphere, and at each end a plane through the end that
+// leaves the sphere outside and the other end inside (every point y + t(y - q), y on the edge, q
+// on the sphere, t > 0, lies inside all four). False where no such planes exist (the edge's line
+// passes through the light, or the edge points into it): the edge may matter anywhere.
+bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& wedge);
+
+// Each potential silhouette edge's influence region as triangles for the exact pass's list pass
+// (one caster seen from one light; edge indices local to `edges`). Hulls the eye may be inside
+// (within near_radius of every plane) go to near_indices, drawn with back faces and no depth
+// test; edges with no bounded hull go to `unbounded`, which every pixel visits.
+struct ExactHulls {
+    std::vector<GpuWedgeVertex> vertices; // wedge = the edge's index
+    std::vector<uint32_t> far_indices, near_indices;
+    std::vector<uint32_t> unbounded;
+    void clear() {
+        vertices.clear();
+        far_indices.clear();
+        near_indices.clear();
+        unbounded.clear();
+    }
+};
+
+// A bound of an edge's influence region inside the receivers' box without its hull (for edges
+// exact_influence_wedge cannot bound): every point y + t(y - q) in the box has t <= T = (the box's
+// farthest corner from the edge) / (the edge's distance from the light's centre - r), so the
+// region lies in the box of a, b, a + T(a - c), b + T(b - c) grown by T·r. Its screen rectangle in
+// NDC; false when it may cover the whole screen (an edge through the light, a corner behind the
+// eye); `empty` when the region misses the box.
+bool exact_screen_bounds(const GpuExactEdge& edge, const ShadowLight& light,
+                         glm::vec3 receivers_min, glm::vec3 receivers_max,
+                         const glm::mat4& view_proj, glm::vec2& ndc_min, glm::vec2& ndc_max,
+                         bool& empty);
+
+void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
+                       glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
+                       float near_radius, ExactHulls& out);
+
 // Screen tiles of the exact pass: per tile the edges whose influence region (the points from
 // which the edge's projection reaches the light, inside the receivers' box) can cover one of its
 // pixels. Conservative. `items` holds the edges' indices into the span given, tile by tile;

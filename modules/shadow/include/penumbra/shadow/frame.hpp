@@ -66,6 +66,7 @@ struct CasterShadow {
     WedgeOutput wedges;            // wedges, GPU wedges, hulls (indices local to this pair)
     std::vector<glm::vec4> volume; // the hard shadow volume (BuildSettings::build_volumes)
     std::vector<GpuExactEdge> exact_edges; // potential silhouette edges (build_exact)
+    ExactHulls exact_hulls;                // their influence hulls (edge indices local)
     int eye_caps = 0;              // caps crossed by the segment light -> eye
     double silhouette_ms = 0.0;    // facing + edges + loops
     double wedge_ms = 0.0;         // wedges + packing + hulls + volume
@@ -86,6 +87,7 @@ struct PairShadowJob {
     const BuildSettings* settings = nullptr;
     PairScratch* scratch = nullptr;
     CasterShadow* output = nullptr;
+    float near_radius = 0.0f; // ShadowView's: hulls the eye may be inside (build_exact)
 };
 
 void run_pair_shadow_job(const PairShadowJob& job);
@@ -113,6 +115,11 @@ struct LightShadowRange {
     uint32_t volume_first = 0, volume_count = 0; // hard shadow volume triangles (z-fail, capped)
     uint32_t quad_first = 0, quad_count = 0;     // the edge wedges' quads, vertices (6 per quad)
     uint32_t exact_first = 0, exact_count = 0;   // potential silhouette edges (build_exact)
+    // Their influence hulls' triangles (exact_indices, as far_/near_ above) and the edges with no
+    // bounded hull (exact_unbounded); edge indices local to the light's exact_first.
+    uint32_t exact_far_first = 0, exact_far_count = 0;
+    uint32_t exact_near_first = 0, exact_near_count = 0;
+    uint32_t exact_unbounded_first = 0, exact_unbounded_count = 0;
     float eye_li = 1.0f; // LI at the camera (unclamped), the LI buffer's clear value
     WedgeStats stats;
     uint32_t silhouette_edges = 0;
@@ -135,6 +142,9 @@ struct FrameShadows {
     std::vector<glm::vec4> quad_vertices;
     std::vector<glm::vec3> silhouette_lines; // 2 points per silhouette edge (debug view)
     std::vector<GpuExactEdge> exact_edges;   // every light's potential silhouette edges
+    std::vector<GpuWedgeVertex> exact_vertices; // their hulls' vertices (wedge = local edge)
+    std::vector<uint32_t> exact_indices;        // hull triangles into exact_vertices
+    std::vector<uint32_t> exact_unbounded;      // per light, local edge indices
     glm::vec3 eye{0.0f};
     // Bounds every receiver and the eye (BuildSettings::wedges.receivers_*; empty: unknown).
     glm::vec3 receivers_min{1.0f}, receivers_max{-1.0f};

@@ -1,8 +1,13 @@
 // The exact method's GPU pass (exact.hpp is the model): per light, the hard count h from the
 // light's centre by the edge wedges' quads (additive ±1 against the scene depth, cleared to the
-// camera's count), then one full-screen resolve that walks the potential silhouette edges binned
-// into the pixel's screen tile (bin_exact_edges, on the CPU) and counts each light sample's
-// depth complexity. Writes the same LI layers as every method: layer k = 255·V of light k, the
+// camera's count); then the edges that matter at each pixel, gathered by one of two
+// accumulations; then one full-screen resolve that counts each light sample's depth complexity
+// over them.
+//  - Lists (default): the edges' influence hulls rasterized against the scene depth, each
+//    fragment whose point the edge can change pushing it onto the pixel's linked list.
+//  - Tiles: the edges binned into screen tiles on the CPU (bin_exact_edges); every pixel walks
+//    its tile's bin. No list pass, but every pixel tests every edge of its tile.
+// README.md ("Beyond the paper: exact") has the measurements that chose Lists. Writes the same LI layers as every method: layer k = 255·V of light k, the
 // mix layer the sum of 255/n·V (each light clamped on its own, no cross-light subtraction).
 #pragma once
 
@@ -21,16 +26,20 @@
 namespace penumbra::shadow {
 
 // The samples and the closed form are LiSettings' (the point query reads them too).
+enum class ExactAccumulation { Lists, Tiles };
+
 struct ExactPassOptions {
-    int tile = 16; // screen tile size of the edge bins, pixels
+    ExactAccumulation accumulation = ExactAccumulation::Lists;
+    int tile = 16; // Tiles: the bins' size in pixels
 };
 
 // Per frame: where the pass's CPU time went and how much work the bins hold.
 struct ExactPassStats {
-    double bin_ms = 0.0;     // binning, every light
-    double upload_ms = 0.0;  // edges, quads, bins
-    size_t edges = 0;        // potential silhouette edges, every light
-    size_t bin_entries = 0;  // (tile, edge) pairs, every light
+    double bin_ms = 0.0;    // Tiles: binning, every light
+    double upload_ms = 0.0; // edges, quads, hulls, bins
+    size_t edges = 0;       // potential silhouette edges, every light
+    size_t bin_entries = 0; // Tiles: (tile, edge) pairs, every light
+    uint32_t list_nodes = 0; // Lists: the largest light's (pixel, edge) pairs last frame
 };
 
 class ExactLiPass : public render::VisibilityPass {
@@ -47,18 +56,31 @@ private:
     Status ensure_programs(gpu::ShaderLibrary& shaders);
     void upload();
     void hard_count(render::FrameContext& ctx, const LightShadowRange& r);
+    void build_lists(render::FrameContext& ctx, const LightShadowRange& r);
+    void bin_tiles(render::FrameContext& ctx, const LightShadowRange& r);
     void resolve(render::FrameContext& ctx, const LightShadowRange& r, gpu::Framebuffer& target,
                  float scale, float mix_scale);
+    void ensure_targets(render::FrameContext& ctx);
+    void check_list_overflow();
 
     const FrameShadows& frame_;
     const LiSettings& li_;
     ExactPassOptions options_;
     ExactPassStats stats_;
-    gpu::ProgramHandle quad_program_, resolve_program_;
+    gpu::ProgramHandle quad_program_, list_program_, resolve_program_;
+    int program_words_ = 0; // the resolve's EXACT_WORDS
+    ExactAccumulation program_accumulation_ = ExactAccumulation::Lists;
     bool program_failed_ = false;
-    gpu::Buffer edges_, quads_, tile_first_, tile_items_, pattern_;
+    gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_,
+        tile_items_, pattern_, nodes_;
+    uint32_t node_capacity_ = 0;
     int pattern_samples_ = 0;
-    gpu::VertexArray quad_vao_, empty_vao_;
+    gpu::VertexArray quad_vao_, hull_vao_, rect_vao_, empty_vao_;
+    gpu::Buffer rects_;
+    std::vector<GpuWedgeVertex> rect_vertices_; // unbounded edges' screen rectangles
+    std::vector<uint32_t> everywhere_;          // edges no rectangle bounds (light-local)
+    uint32_t everywhere_count_ = 0;
+    gpu::Texture heads_;
     DepthCopy depth_copy_;
     gpu::Texture hard_;
     gpu::Framebuffer hard_fbo_;

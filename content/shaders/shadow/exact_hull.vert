@@ -1,0 +1,20 @@
+#version 450 core
+// Influence hulls of the exact method's edges (homogeneous world positions, cut to the
+// receivers' box): the vertex hands its edge to the fragments as flat inputs.
+#include "../frame.glsl"
+#include "exact_eval.glsl"
+
+layout(std430, binding = 1) readonly buffer Edges { ExactEdge edges[]; };
+uniform uint u_edge_first; // this light's first edge in `edges`
+
+layout(location = 0) in vec4 a_position;
+layout(location = 1) in uint a_edge;
+
+flat out ExactEdge v_edge;
+flat out uint v_index;
+
+void main() {
+    v_index = a_edge;
+    v_edge = edges[u_edge_first + a_edge];
+    gl_Position = u_view_proj * a_position;
+}

@@ -1,0 +1,39 @@
+#version 450 core
+// The exact method's list pass: a hull fragment whose scene point the edge can change a light
+// sample's count at (exact_project) pushes the edge onto the pixel's list, a linked list through
+// one atomic counter (Yang et al.'s per-pixel lists). Convex hulls give each pixel one fragment
+// per edge: front faces against the scene depth, or back faces without it where the eye may be
+// inside.
+#include "../frame.glsl"
+#include "exact_eval.glsl"
+
+layout(early_fragment_tests) in;
+
+layout(binding = 2) uniform sampler2D u_scene_depth;
+layout(r32ui, binding = 0) uniform coherent uimage2D u_heads; // ~0u: empty
+layout(std430, binding = 8) coherent buffer Nodes {
+    uint count;
+    uint capacity;
+    uvec2 nodes[]; // edge (local), next
+};
+uniform vec4 u_light;
+
+flat in ExactEdge v_edge;
+flat in uint v_index;
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = texelFetch(u_scene_depth, px, 0).r;
+    if (depth <= 0.0) return;
+    vec3 p = exact_point(gl_FragCoord.xy, depth);
+    // The cheap test first: most hull fragments lie where the edge is no silhouette.
+    if (dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < 0.0 ==
+        dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < 0.0)
+        return;
+    LightFrame f;
+    ProjectedEdge q;
+    if (!light_frame(p, u_light, f) || !exact_project(v_edge, p, f, q)) return;
+    uint node = atomicAdd(count, 1u);
+    if (node >= capacity) return; // counted: the pass grows the store next frame
+    nodes[node] = uvec2(v_index, imageAtomicExchange(u_heads, px, node));
+}
