@@ -123,7 +123,8 @@ void expect_model_matches_reference(const Scene& s, float extent, int samples) {
 TEST(ExactModel, MatchesRayCastingOnOverlappingSpheres) {
     Scene s;
     s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({-0.4f, 1.5f, 0}, 0.6f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({0.4f, 1.7f, 0.2f}, 0.6f, 24, 12)));
+    s.casters.push_back(
+        std::make_unique<Caster>(test::uv_sphere({0.4f, 1.7f, 0.2f}, 0.6f, 24, 12)));
     s.build({{0.3f, 5.0f, 0.2f}, 1.2f}); // a light larger than the occluders' features
     expect_model_matches_reference(s, 3.0f, 64);
 }
@@ -131,8 +132,8 @@ TEST(ExactModel, MatchesRayCastingOnOverlappingSpheres) {
 TEST(ExactModel, MatchesRayCastingOnSelfShadowingTorusAndOpenQuad) {
     Scene s;
     s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(
-        test::quad({0.5f, 2.2f, 0.5f}, {0.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 0.5f})));
+    s.casters.push_back(std::make_unique<Caster>(test::quad(
+        {0.5f, 2.2f, 0.5f}, {0.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 1.5f}, {1.5f, 2.2f, 0.5f})));
     s.build({{-0.5f, 4.5f, 0.8f}, 0.8f});
     expect_model_matches_reference(s, 3.0f, 128);
 }
@@ -172,8 +173,8 @@ TEST(ExactClosedForm, StraightEdgeMatchesTheCircularSegment) {
     // A large occluder y = 2, x < 0 under a light at height 6: receivers on y = 0 across the
     // penumbra of its straight edge x = 0.
     Scene s;
-    s.casters.push_back(std::make_unique<Caster>(
-        test::quad({-20, 2, -20}, {-20, 2, 20}, {0, 2, 20}, {0, 2, -20})));
+    s.casters.push_back(
+        std::make_unique<Caster>(test::quad({-20, 2, -20}, {-20, 2, 20}, {0, 2, 20}, {0, 2, -20})));
     const ShadowLight light{{0.0f, 6.0f, 0.0f}, 0.5f};
     s.build(light);
     double sum = 0.0;
@@ -200,12 +201,14 @@ TEST(ExactTiles, BinnedEdgesGiveTheUnbinnedModel) {
     s.build(light);
     const int width = 160, height = 120, tile = 16;
     const glm::vec3 eye(4.0f, 5.0f, 6.0f);
-    const glm::mat4 view_proj =
-        glm::perspective(0.9f, float(width) / float(height), 0.1f, 100.0f) *
-        glm::lookAt(eye, glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
+    const glm::mat4 view_proj = glm::perspective(0.9f, float(width) / float(height), 0.1f, 100.0f) *
+                                glm::lookAt(eye, glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
+    ExactHulls hulls;
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    ASSERT_EQ(hulls.boxes.size(), 2 * s.edges.size());
     ExactTiles tiles;
-    bin_exact_edges(s.edges, light, lo, hi, view_proj, width, height, tile, tiles);
+    bin_exact_edges(hulls.boxes, view_proj, width, height, tile, tiles);
     ASSERT_EQ(tiles.offsets.size(), size_t(tiles.tiles_x * tiles.tiles_y + 1));
     EXPECT_LT(tiles.items.size(), s.edges.size() * size_t(tiles.tiles_x * tiles.tiles_y) / 4)
         << "bins should be much smaller than every edge in every tile";

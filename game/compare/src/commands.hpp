@@ -13,7 +13,8 @@ struct CompareArgs {
     std::string camera = "main";
     int width = 512, height = 512;
     int reference_samples = 1024;
-    std::vector<std::string> methods{"wedges", "wedges:falloff", "hard", "hh:16", "hh:64", "pcss"};
+    std::vector<std::string> methods{"wedges", "wedges:falloff", "exact", "hard",
+                                     "hh:16",  "hh:64",          "pcss"};
     int frames = 3; // timed frames per method (after one warm-up)
 };
 

@@ -18,7 +18,8 @@ using Method = shadow::ShadowMethod;
 // own limit (HhOptions::kMaxSamples) to keep sweeps and the suite within minutes on llvmpipe.
 inline constexpr int kMaxHhSamples = 1024;
 
-// Parses "wedges", "wedges:falloff", "hard", "hh:N" (1 <= N <= kMaxHhSamples), "pcss" or "none".
+// Parses "wedges", "wedges:falloff", "exact", "exact:N", "hard", "hh:N" (1 <= N <=
+// kMaxHhSamples), "pcss" or "none".
 Result<Method> parse_method(std::string_view text);
 
 } // namespace penumbra::flythrough

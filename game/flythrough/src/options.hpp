@@ -20,8 +20,8 @@ struct Options {
     bool frames_given = false, warmup_given = false; // sweeps/suite pick their own defaults
     std::optional<double> dt;      // fixed simulation step; default: path over the frames
     std::string method = "wedges"; // wedges | hard | hh:N | pcss | none
-    std::string methods = "wedges,hard,hh:128,pcss,none"; // sweeps and suite
-    std::string li_mode = "mix";                          // mix | per-light
+    std::string methods = "wedges,exact,hard,hh:128,pcss,none"; // sweeps and suite
+    std::string li_mode = "mix";                                // mix | per-light
     std::optional<int> light_count;      // use the first N lights (or add defaults up to N)
     std::optional<float> light_radius;   // override every light's sphere radius
     std::filesystem::path dump_li;       // write light<k>.png, mix.png, mask.png after the run
@@ -39,6 +39,7 @@ struct Options {
     bool progress = true;
     bool falloff = false;                   // s' = 3s^2 - 2s^3
     bool li_split = false, li_gate = false; // the LI pass's fill switches (WedgePassOptions)
+    bool exact_tiles = false;               // exact: tile bins instead of per-pixel lists
     bool quiet = false;
     bool verbose = false;
     bool debug_wedges = false; // wedge hull wireframes and silhouettes over the image

@@ -26,6 +26,7 @@ std::string method_colour(const std::string& m) {
     if (m == "none") return "#7f7f7f";
     if (m == "pcss") return "#2ca02c";
     if (m.rfind("hh:", 0) == 0) return "#9467bd";
+    if (m.rfind("exact", 0) == 0) return "#17becf";
     return "#ff7f0e";
 }
 
@@ -357,8 +358,8 @@ std::string report_html(const std::vector<RunResult>& runs, const json& summary,
         if (!by_label.count(l)) labels.push_back(l);
         by_label[l][r["method"].get<std::string>()] = r["frame_ms"]["median"].get<double>();
     }
-    std::vector<std::pair<std::string, std::string>> ratios = {{"wedges", "hard"},
-                                                               {"wedges", "none"}};
+    std::vector<std::pair<std::string, std::string>> ratios = {
+        {"wedges", "hard"}, {"wedges", "none"}, {"exact", "hard"}};
     for (const auto& [l, m] : by_label)
         for (const auto& [name, v] : m)
             if (name.rfind("hh:", 0) == 0 &&

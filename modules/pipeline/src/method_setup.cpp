@@ -66,7 +66,8 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
                            method.samples <= shadow::kExactMaxSamples && method.samples % 32 == 0,
                        "exact:N needs a multiple of 32 in range (parse_shadow_method checks)");
         li.exact_samples = method.samples;
-        setup->pass_ = std::make_unique<shadow::ExactLiPass>(shadows.frame(), shadows.li());
+        setup->pass_ = std::make_unique<shadow::ExactLiPass>(shadows.frame(), shadows.li(),
+                                                             options.exact_pass);
         setup->needs_update_ = true;
         break;
     case MethodKind::Hard:

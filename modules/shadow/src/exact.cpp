@@ -32,9 +32,13 @@ glm::vec4 unit_plane(const TrianglePlanes& planes, uint32_t t) {
     return glm::vec4(n / len, planes.d[t] / len);
 }
 
-float plane_at(glm::vec4 plane, glm::vec3 p) { return glm::dot(glm::vec3(plane), p) + plane.w; }
+float plane_at(glm::vec4 plane, glm::vec3 p) {
+    return glm::dot(glm::vec3(plane), p) + plane.w;
+}
 
-float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+float cross2(glm::vec2 a, glm::vec2 b) {
+    return a.x * b.y - a.y * b.x;
+}
 
 // The frame samples are laid out in: w towards the light's centre, t1 and t2 across it. A fixed
 // reference direction (x, or z where w is close to x) makes it turn smoothly with w.
@@ -133,7 +137,9 @@ void potential_silhouette_edges(const MeshAdjacency& adj, std::span<const glm::v
     auto plane = [&](uint32_t t) {
         return t >= adj.triangle_count ? glm::vec4(0.0f) : unit_plane(planes, t);
     };
-    auto point = [&](uint32_t welded) { return glm::vec4(positions[adj.position_index(welded)], 0); };
+    auto point = [&](uint32_t welded) {
+        return glm::vec4(positions[adj.position_index(welded)], 0);
+    };
     for (size_t e = 0; e < adj.edge_v0.size(); ++e) {
         const uint32_t tf = adj.edge_tri_fwd[e], tb = adj.edge_tri_back[e];
         const int ff = facing(tf), fb = facing(tb);
@@ -160,9 +166,10 @@ glm::vec2 exact_disk_sample(int k, int n) {
 double exact_segment_fraction(double delta, double theta) {
     if (delta >= theta) return 0.0;
     const double cap = 2.0 * std::numbers::pi * (1.0 - std::cos(theta));
-    const double seg = 2.0 * (std::acos(std::clamp(std::sin(delta) / std::sin(theta), -1.0, 1.0)) -
-                              std::cos(theta) *
-                                  std::acos(std::clamp(std::tan(delta) / std::tan(theta), -1.0, 1.0)));
+    const double seg =
+        2.0 *
+        (std::acos(std::clamp(std::sin(delta) / std::sin(theta), -1.0, 1.0)) -
+         std::cos(theta) * std::acos(std::clamp(std::tan(delta) / std::tan(theta), -1.0, 1.0)));
     return std::clamp(seg / cap, 0.0, 0.5);
 }
 
@@ -184,8 +191,8 @@ float exact_visibility(glm::vec3 p, const ShadowLight& light, std::span<const Gp
     }
     if (crossing == 0) return h == 0 ? 1.0f : 0.0f;
     if (options.closed_form && crossing == 1 && only.full) {
-        const double frac = exact_segment_fraction(std::atan(only.line_distance * f.tan_theta),
-                                                   f.theta);
+        const double frac =
+            exact_segment_fraction(std::atan(only.line_distance * f.tan_theta), f.theta);
         return float((h == 0 ? 1.0 - frac : 0.0) + (h + only.delta == 0 ? frac : 0.0));
     }
     double lit = 0.0, total = 0.0;
@@ -296,7 +303,6 @@ bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 l
     return true;
 }
 
-
 // Tiles [x0, y0, x1, y1) covering an NDC rectangle.
 glm::ivec4 tile_rect(glm::vec2 lo, glm::vec2 hi, int width, int height, int tile) {
     const glm::vec2 size{float(width), float(height)};
@@ -307,30 +313,35 @@ glm::ivec4 tile_rect(glm::vec2 lo, glm::vec2 hi, int width, int height, int tile
             std::clamp(int(std::floor(phi.x / float(tile))) + 1, 0, tx),
             std::clamp(int(std::floor(phi.y / float(tile))) + 1, 0, ty)};
 }
-
-// The tile rectangle of a convex hull's vertices; false when a vertex is at or behind the eye
-// (the caller takes the whole screen).
-bool screen_rect(const WedgeHull& hull, const glm::mat4& view_proj, int width, int height, int tile,
-                 glm::ivec4& rect) {
-    glm::vec2 lo(1e30f), hi(-1e30f);
-    for (uint32_t i = 0; i < hull.vertex_count; ++i) {
-        const glm::vec4 clip = view_proj * hull.vertices[i];
-        if (!(clip.w > 1e-6f)) return false;
-        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        lo = glm::min(lo, ndc);
-        hi = glm::max(hi, ndc);
-    }
-    rect = tile_rect(lo, hi, width, height, tile);
-    return true;
-}
-
 } // namespace
 
-bool exact_screen_bounds(const GpuExactEdge& edge, const ShadowLight& light, glm::vec3 lo,
-                         glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
-                         glm::vec2& ndc_max, bool& empty) {
-    empty = false;
-    if (!glm::all(glm::lessThanEqual(lo, hi))) return false;
+void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
+                   glm::vec2& ndc_max) {
+    constexpr float kNearW = 1e-4f;
+    glm::vec4 clip[8];
+    for (int i = 0; i < 8; ++i)
+        clip[i] = view_proj * glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y,
+                                        (i & 4) ? hi.z : lo.z, 1.0f);
+    ndc_min = glm::vec2(1e30f), ndc_max = glm::vec2(-1e30f);
+    auto add = [&](glm::vec4 c) {
+        const glm::vec2 ndc = glm::vec2(c) / c.w;
+        ndc_min = glm::min(ndc_min, ndc);
+        ndc_max = glm::max(ndc_max, ndc);
+    };
+    for (int i = 0; i < 8; ++i) {
+        if (clip[i].w > kNearW) add(clip[i]);
+        for (int axis = 1; axis < 8; axis <<= 1) { // the box edge to the corner one bit up
+            const int j = i | axis;
+            if (j == i) continue;
+            const float wi = clip[i].w - kNearW, wj = clip[j].w - kNearW;
+            if ((wi > 0.0f) != (wj > 0.0f)) add(clip[i] + (wi / (wi - wj)) * (clip[j] - clip[i]));
+        }
+    }
+}
+
+bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::vec3 rlo,
+                      glm::vec3 rhi, glm::vec3& lo, glm::vec3& hi) {
+    if (!glm::all(glm::lessThanEqual(rlo, rhi))) return false;
     const glm::vec3 a(edge.a), b(edge.b), c = light.centre;
     const glm::vec3 ab = b - a;
     const float len2 = glm::dot(ab, ab);
@@ -339,81 +350,115 @@ bool exact_screen_bounds(const GpuExactEdge& edge, const ShadowLight& light, glm
     if (!(gap > 1e-4f * light.radius + 1e-6f)) return false; // through the light
     float far = 0.0f;
     for (int i = 0; i < 8; ++i) {
-        const glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-        far = std::max({far, glm::length(corner - a), glm::length(corner - b)});
+        const glm::vec3 k((i & 1) ? rhi.x : rlo.x, (i & 2) ? rhi.y : rlo.y,
+                          (i & 4) ? rhi.z : rlo.z);
+        far = std::max({far, glm::length(k - a), glm::length(k - b)});
     }
     const float t = far / gap;
-    glm::vec3 wlo = glm::min(glm::min(a, b), glm::min(a + t * (a - c), b + t * (b - c)));
-    glm::vec3 whi = glm::max(glm::max(a, b), glm::max(a + t * (a - c), b + t * (b - c)));
-    wlo = glm::max(wlo - t * light.radius, lo);
-    whi = glm::min(whi + t * light.radius, hi);
-    if (!glm::all(glm::lessThanEqual(wlo, whi))) {
-        empty = true;
-        return true;
-    }
-    ndc_min = glm::vec2(1e30f), ndc_max = glm::vec2(-1e30f);
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec4 clip = view_proj * glm::vec4((i & 1) ? whi.x : wlo.x,
-                                                     (i & 2) ? whi.y : wlo.y,
-                                                     (i & 4) ? whi.z : wlo.z, 1.0f);
-        if (!(clip.w > 1e-6f)) return false;
-        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        ndc_min = glm::min(ndc_min, ndc);
-        ndc_max = glm::max(ndc_max, ndc);
-    }
+    lo = glm::min(glm::min(a, b), glm::min(a + t * (a - c), b + t * (b - c)));
+    hi = glm::max(glm::max(a, b), glm::max(a + t * (a - c), b + t * (b - c)));
+    lo = glm::max(lo - t * light.radius, rlo);
+    hi = glm::min(hi + t * light.radius, rhi);
     return true;
 }
+
+namespace {
+
+bool all_outside(const WedgeHull& hull, glm::vec4 plane) {
+    for (uint32_t v = 0; v < hull.vertex_count; ++v)
+        if (!(glm::dot(glm::vec3(plane), glm::vec3(hull.vertices[v])) +
+                  plane.w * hull.vertices[v].w >
+              0.0f))
+            return false;
+    return true;
+}
+
+void append_hull(const WedgeHull& hull, uint32_t edge, std::vector<GpuWedgeVertex>& vertices,
+                 std::vector<uint32_t>& indices) {
+    const uint32_t base = uint32_t(vertices.size());
+    for (uint32_t v = 0; v < hull.vertex_count; ++v)
+        vertices.push_back({.position = hull.vertices[v], .wedge = edge});
+    for (uint32_t t = 0; t < hull.triangle_count; ++t)
+        for (int k = 0; k < 3; ++k)
+            indices.push_back(base + hull.triangles[t][k]);
+}
+
+} // namespace
 
 void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
                        glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
                        float near_radius, ExactHulls& out) {
     Wedge w;
-    WedgeHull hull;
+    WedgeHull hull, piece;
+    // Planes moved outwards by this much: points on a triangle's own plane (its surface) stay in.
+    const float margin = 1e-4f * glm::length(receivers_max - receivers_min);
     for (size_t i = 0; i < edges.size(); ++i) {
-        if (!influence_hull(edges[i], light, receivers_min, receivers_max, w, hull)) {
+        const GpuExactEdge& e = edges[i];
+        if (!influence_hull(e, light, receivers_min, receivers_max, w, hull)) {
             out.unbounded.push_back(uint32_t(i));
+            glm::vec3 lo, hi;
+            if (exact_region_box(e, light, receivers_min, receivers_max, lo, hi))
+                out.boxes.insert(out.boxes.end(), {glm::vec4(lo, 0.0f), glm::vec4(hi, 0.0f)});
+            else
+                out.boxes.insert(out.boxes.end(), {glm::vec4(0, 0, 0, 1), glm::vec4(0.0f)});
             continue;
         }
-        const bool near = plane_at(w.front, eye) <= near_radius &&
-                          plane_at(w.back, eye) <= near_radius &&
-                          plane_at(w.left, eye) <= near_radius &&
-                          plane_at(w.right, eye) <= near_radius;
-        const uint32_t base = uint32_t(out.vertices.size());
-        for (uint32_t v = 0; v < hull.vertex_count; ++v)
-            out.vertices.push_back({.position = hull.vertices[v], .wedge = uint32_t(i)});
+        glm::vec3 box_lo(INFINITY), box_hi(-INFINITY);
+        const bool near =
+            plane_at(w.front, eye) <= near_radius && plane_at(w.back, eye) <= near_radius &&
+            plane_at(w.left, eye) <= near_radius && plane_at(w.right, eye) <= near_radius;
         std::vector<uint32_t>& idx = near ? out.near_indices : out.far_indices;
-        for (uint32_t t = 0; t < hull.triangle_count; ++t)
-            for (int k = 0; k < 3; ++k)
-                idx.push_back(base + hull.triangles[t][k]);
+        // The edge counts only where one of its triangles faces away from p and the other not
+        // (exact_visibility's k): the influence hull cut to each of the two such dihedral pieces,
+        // {fwd(p) < 0 <= back(p)} and {back(p) < 0 <= fwd(p)}. A zero plane (an open edge) is never
+        // negative: only the first piece, cut by fwd alone.
+        const glm::vec4 grow(0.0f, 0.0f, 0.0f, -margin);
+        for (int side = 0; side < 2; ++side) {
+            const glm::vec4 behind = side == 0 ? e.plane_fwd : e.plane_back;
+            const glm::vec4 facing = side == 0 ? e.plane_back : e.plane_fwd;
+            if (glm::vec3(behind) == glm::vec3(0.0f)) continue; // never negative
+            piece = hull;
+            const glm::vec4 cuts[2] = {behind + grow, -facing + grow};
+            bool empty = false;
+            for (const glm::vec4& cut : cuts) {
+                if (glm::vec3(cut) == glm::vec3(0.0f)) continue; // an open edge's missing plane
+                if (all_outside(piece, cut)) {
+                    empty = true;
+                    break;
+                }
+                clip_wedge_hull(piece, cut); // unchanged when nothing is outside or it cannot
+            }
+            if (empty || piece.triangle_count == 0) continue;
+            append_hull(piece, uint32_t(i), out.vertices, idx);
+            for (uint32_t v = 0; v < piece.vertex_count; ++v) {
+                box_lo = glm::min(box_lo, glm::vec3(piece.vertices[v]));
+                box_hi = glm::max(box_hi, glm::vec3(piece.vertices[v]));
+            }
+        }
+        out.boxes.insert(out.boxes.end(), {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
     }
 }
 
-void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& light,
-                     glm::vec3 receivers_min, glm::vec3 receivers_max, const glm::mat4& view_proj,
-                     int width, int height, int tile, ExactTiles& out) {
+void bin_exact_edges(std::span<const glm::vec4> boxes, const glm::mat4& view_proj, int width,
+                     int height, int tile, ExactTiles& out) {
     out.tile = tile;
     out.tiles_x = (width + tile - 1) / tile;
     out.tiles_y = (height + tile - 1) / tile;
-    const size_t tiles = size_t(out.tiles_x) * size_t(out.tiles_y);
-    const bool box = glm::all(glm::lessThanEqual(receivers_min, receivers_max));
-    const glm::ivec4 everywhere(0, 0, out.tiles_x, out.tiles_y);
-    out.rects.resize(edges.size());
+    const size_t tiles = size_t(out.tiles_x) * size_t(out.tiles_y), edges = boxes.size() / 2;
+    out.rects.resize(edges);
     out.offsets.assign(tiles + 1, 0);
-    Wedge w;
-    WedgeHull hull;
-    for (size_t i = 0; i < edges.size(); ++i) {
+    for (size_t i = 0; i < edges; ++i) {
         glm::ivec4& rect = out.rects[i];
-        rect = everywhere;
-        if (!box) continue;
-        if (!influence_hull(edges[i], light, receivers_min, receivers_max, w, hull)) {
-            glm::vec2 lo, hi;
-            bool empty = false;
-            if (exact_screen_bounds(edges[i], light, receivers_min, receivers_max, view_proj, lo,
-                                    hi, empty))
-                rect = empty ? glm::ivec4(0) : tile_rect(lo, hi, width, height, tile);
+        const glm::vec4 lo = boxes[2 * i], hi = boxes[2 * i + 1];
+        if (lo.w != 0.0f) {
+            rect = glm::ivec4(0, 0, out.tiles_x, out.tiles_y); // unbounded: every tile
             continue;
         }
-        if (!screen_rect(hull, view_proj, width, height, tile, rect)) rect = everywhere;
+        rect = glm::ivec4(0);
+        if (!glm::all(glm::lessThanEqual(glm::vec3(lo), glm::vec3(hi)))) continue;
+        glm::vec2 nlo, nhi;
+        exact_box_ndc(lo, hi, view_proj, nlo, nhi);
+        if (nlo.x <= nhi.x && nlo.y <= nhi.y) rect = tile_rect(nlo, nhi, width, height, tile);
     }
     // Counting sort by tile: counts, prefix sums, fill.
     for (const glm::ivec4& r : out.rects)

@@ -41,6 +41,7 @@ void reset_frame(FrameShadows& f, glm::vec3 eye) {
     f.exact_vertices.clear();
     f.exact_indices.clear();
     f.exact_unbounded.clear();
+    f.exact_boxes.clear();
     f.eye = eye;
 }
 
@@ -101,6 +102,8 @@ void merge_exact_hulls(const LightShadow& light, ShadowFrame& frame, LightShadow
         }
         for (uint32_t e : cs.exact_hulls.unbounded)
             f.exact_unbounded.push_back(e + edge_base);
+        f.exact_boxes.insert(f.exact_boxes.end(), cs.exact_hulls.boxes.begin(),
+                             cs.exact_hulls.boxes.end());
         edge_base += uint32_t(cs.exact_edges.size());
     }
     for (int pass = 0; pass < 2; ++pass) {

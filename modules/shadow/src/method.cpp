@@ -42,7 +42,8 @@ Result<ShadowMethod> parse_shadow_method(std::string_view text, int max_hh_sampl
     if (text == "hard") return ShadowMethod{.kind = MethodKind::Hard};
     if (text == "pcss") return ShadowMethod{.kind = MethodKind::Pcss};
     if (text == "none") return ShadowMethod{.kind = MethodKind::None};
-    if (text == "exact") return ShadowMethod{.kind = MethodKind::Exact, .samples = kExactDefaultSamples};
+    if (text == "exact")
+        return ShadowMethod{.kind = MethodKind::Exact, .samples = kExactDefaultSamples};
     if (text.starts_with("exact:")) {
         int samples = 0;
         if (!parse_count(text.substr(6), samples) || samples < kExactMinSamples ||

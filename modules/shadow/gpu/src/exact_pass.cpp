@@ -72,8 +72,9 @@ void ExactLiPass::upload() {
         }
         quads_.update(0, std::span<const glm::vec4>(f.quad_vertices));
     }
-    if (options_.accumulation == ExactAccumulation::Lists && !f.exact_vertices.empty()) {
-        bool fresh = hull_vertices_.ensure_capacity(f.exact_vertices.size() * sizeof(GpuWedgeVertex));
+    if (options_.accumulation == ExactAccumulation::Hulls && !f.exact_vertices.empty()) {
+        bool fresh =
+            hull_vertices_.ensure_capacity(f.exact_vertices.size() * sizeof(GpuWedgeVertex));
         hull_vertices_.update(0, std::span<const GpuWedgeVertex>(f.exact_vertices));
         if (!f.exact_indices.empty()) {
             fresh |= hull_indices_.ensure_capacity(f.exact_indices.size() * sizeof(uint32_t));
@@ -150,35 +151,37 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     heads_.clear(&empty, GL_RED_INTEGER, GL_UNSIGNED_INT);
     const uint32_t header[2] = {0u, node_capacity_};
     nodes_.update(0, std::span<const uint32_t>(header, 2));
-    // Edges without a hull: a screen rectangle bounding their region (drawn like near hulls), or,
-    // where none bounds it, every pixel's visit in the resolve.
+    // Edges without a hull: their region's screen rectangle, drawn like near hulls; edges no box
+    // bounds go to every pixel's visit in the resolve.
     rect_vertices_.clear();
     everywhere_.clear();
     const glm::mat4 inv = ctx.camera.inv_view_proj;
-    for (uint32_t i = 0; i < r.exact_unbounded_count; ++i) {
-        const uint32_t e = frame_.exact_unbounded[r.exact_unbounded_first + i];
-        glm::vec2 lo, hi;
-        bool none = false;
-        if (!exact_screen_bounds(frame_.exact_edges[r.exact_first + e], r.light,
-                                 frame_.receivers_min, frame_.receivers_max, ctx.camera.view_proj,
-                                 lo, hi, none)) {
+    auto add_rect = [&](uint32_t e) {
+        const glm::vec4 lo = frame_.exact_boxes[2 * (r.exact_first + e)];
+        const glm::vec4 hi = frame_.exact_boxes[2 * (r.exact_first + e) + 1];
+        if (lo.w != 0.0f) {
             everywhere_.push_back(e);
-            continue;
+            return;
         }
-        if (none) continue;
-        lo = glm::max(lo, glm::vec2(-1.0f)), hi = glm::min(hi, glm::vec2(1.0f));
-        if (!(lo.x < hi.x && lo.y < hi.y)) continue;
+        if (!glm::all(glm::lessThanEqual(glm::vec3(lo), glm::vec3(hi)))) return;
+        glm::vec2 nlo, nhi;
+        exact_box_ndc(lo, hi, ctx.camera.view_proj, nlo, nhi);
+        nlo = glm::max(nlo, glm::vec2(-1.0f)), nhi = glm::min(nhi, glm::vec2(1.0f));
+        if (!(nlo.x < nhi.x && nlo.y < nhi.y)) return;
         auto corner = [&](float x, float y) {
             return GpuWedgeVertex{.position = inv * glm::vec4(x, y, 1.0f, 1.0f), .wedge = e};
         };
         rect_vertices_.insert(rect_vertices_.end(),
-                              {corner(lo.x, lo.y), corner(hi.x, lo.y), corner(hi.x, hi.y),
-                               corner(lo.x, lo.y), corner(hi.x, hi.y), corner(lo.x, hi.y)});
-    }
+                              {corner(nlo.x, nlo.y), corner(nhi.x, nlo.y), corner(nhi.x, nhi.y),
+                               corner(nlo.x, nlo.y), corner(nhi.x, nhi.y), corner(nlo.x, nhi.y)});
+    };
+    for (uint32_t i = 0; i < r.exact_unbounded_count; ++i)
+        add_rect(frame_.exact_unbounded[r.exact_unbounded_first + i]);
     everywhere_count_ = uint32_t(everywhere_.size());
     if (everywhere_.empty()) everywhere_.push_back(0); // bound, never read (count 0)
     upload_to(unbounded_, everywhere_);
-    if (r.exact_far_count + r.exact_near_count == 0 && rect_vertices_.empty()) return;
+    const uint32_t hull_indices = r.exact_far_count + r.exact_near_count;
+    if (hull_indices == 0 && rect_vertices_.empty()) return;
     const gpu::Program& lp = ctx.shaders.get(list_program_);
     lp.use();
     lp.set("u_light", glm::vec4(r.light.centre, r.light.radius));
@@ -190,8 +193,8 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     glDepthMask(GL_FALSE);
     glEnable(GL_DEPTH_CLAMP);
     glEnable(GL_CULL_FACE);
-    hull_vao_.bind();
-    if (r.exact_far_count && !getenv("EXACT_NOFAR")) {
+    if (hull_indices) hull_vao_.bind();
+    if (r.exact_far_count) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_GREATER);
         glCullFace(GL_BACK);
@@ -222,9 +225,7 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
 
 void ExactLiPass::bin_tiles(render::FrameContext& ctx, const LightShadowRange& r) {
     Stopwatch bin;
-    const std::span<const GpuExactEdge> edges(frame_.exact_edges.data() + r.exact_first,
-                                              r.exact_count);
-    bin_exact_edges(edges, r.light, frame_.receivers_min, frame_.receivers_max,
+    bin_exact_edges(std::span(frame_.exact_boxes).subspan(2 * r.exact_first, 2 * r.exact_count),
                     ctx.camera.view_proj, ctx.depth.width(), ctx.depth.height(), options_.tile,
                     tiles_);
     stats_.bin_ms += bin.elapsed_ms();
@@ -278,8 +279,10 @@ void ExactLiPass::check_list_overflow() {
     nodes_.read(0, std::as_writable_bytes(std::span<uint32_t>(&count, 1)));
     stats_.list_nodes = std::max(stats_.list_nodes, count);
     if (count > node_capacity_) {
-        log::warn("shadow", "exact: {} list entries for a store of {}; growing it (this frame "
-                            "lost edges)", count, node_capacity_);
+        log::warn("shadow",
+                  "exact: {} list entries for a store of {}; growing it (this frame "
+                  "lost edges)",
+                  count, node_capacity_);
         node_capacity_ = count + count / 4;
         nodes_ = {};
     }
@@ -287,7 +290,6 @@ void ExactLiPass::check_list_overflow() {
 
 void ExactLiPass::execute(render::FrameContext& ctx) {
     if (program_failed_) return;
-    if (getenv("EXACT_TILES")) options_.accumulation = ExactAccumulation::Tiles;
     if (auto s = ensure_programs(ctx.shaders); !s) {
         log::error("shadow", "{}", s.error().message);
         program_failed_ = true;
@@ -304,7 +306,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     const size_t n = frame_.lights.size();
     const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
     const bool per_light = li_.mode != LiMode::Mix, mix = li_.mode != LiMode::PerLight;
-    const bool lists = options_.accumulation == ExactAccumulation::Lists;
+    const bool lists = options_.accumulation != ExactAccumulation::Tiles;
     if (mix) {
         ctx.li_fbos[render::kMixLayer].bind_and_viewport();
         ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(n > 0 ? 0.0f : 255.0f));
@@ -341,10 +343,6 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
-    if (getenv("EXACT_DEBUG"))
-        log::info("shadow", "exact: everywhere {} edges {} unbounded {} bins {} nodes {} bin_ms {:.2f} upload {:.2f}", everywhere_count_, frame_.exact_unbounded.size(),
-                  stats_.edges, stats_.bin_entries, stats_.list_nodes, stats_.bin_ms,
-                  stats_.upload_ms);
 }
 
 } // namespace penumbra::shadow

@@ -7,6 +7,7 @@
 #include "penumbra/core/error.hpp"
 #include "penumbra/render/render_pass.hpp"
 #include "penumbra/render/renderer.hpp"
+#include "penumbra/shadow/exact_pass.hpp"
 #include "penumbra/shadow/method.hpp"
 #include "penumbra/shadow/pcss_pass.hpp"
 #include "penumbra/shadow/shadow_system.hpp"
@@ -21,6 +22,7 @@ namespace penumbra::pipeline {
 struct MethodOptions {
     shadow::PcssOptions pcss = {};            // pcss's parameters (li_mode replaced by li().mode)
     shadow::WedgePassOptions wedge_pass = {}; // the wedges' fill switches
+    shadow::ExactPassOptions exact_pass = {}; // exact's accumulation
     bool lit_li = false; // none: still fill every LI layer with 255 (LI dumps read "fully lit")
 };
 

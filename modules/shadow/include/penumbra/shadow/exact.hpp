@@ -29,9 +29,9 @@
 #include "penumbra/shadow/silhouette.hpp"
 #include "penumbra/shadow/wedge.hpp"
 
+#include <glm/ext/vector_int4.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
-#include <glm/ext/vector_int4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -65,9 +65,9 @@ inline constexpr int kExactDefaultSamples = 64;
 // Appends the potential silhouette edges of one caster for one light (centre c, radius r): every
 // edge unless both its triangles face the whole sphere the same way; an open edge unless its
 // triangle faces away from the whole sphere. Planes from the caster's positions (unit normals).
-void potential_silhouette_edges(const MeshAdjacency& adjacency, std::span<const glm::vec3> positions,
-                                const TrianglePlanes& planes, const ShadowLight& light,
-                                std::vector<GpuExactEdge>& out);
+void potential_silhouette_edges(const MeshAdjacency& adjacency,
+                                std::span<const glm::vec3> positions, const TrianglePlanes& planes,
+                                const ShadowLight& light, std::vector<GpuExactEdge>& out);
 
 // Sample k of n in the unit disk: equal-area Fibonacci spiral (radius sqrt((k + 0.5) / n), angle
 // k times the golden angle). The GLSL pass reads the same values from a uniform array.
@@ -102,36 +102,48 @@ float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
 // passes through the light, or the edge points into it): the edge may matter anywhere.
 bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& wedge);
 
-// Each potential silhouette edge's influence region as triangles for the exact pass's list pass
-// (one caster seen from one light; edge indices local to `edges`). Hulls the eye may be inside
-// (within near_radius of every plane) go to near_indices, drawn with back faces and no depth
-// test; edges with no bounded hull go to `unbounded`, which every pixel visits.
+// Each potential silhouette edge's influence region, for the exact pass's list pass (one caster
+// seen from one light; edge indices local to `edges`):
+//  - the region inside the receivers' box as triangles: the influence wedge's hull cut to the box
+//    and to the two dihedral pieces where the edge's k is not 0 ({fwd(p) < 0 <= back(p)} and the
+//    reverse). Hulls the eye may be inside (within near_radius of every plane) go to
+//    near_indices, drawn with back faces and no depth test; edges with no bounded hull to
+//    `unbounded`.
+//  - a world box of that region per edge (boxes[2i], boxes[2i + 1]: min and max; min.w = 1 where
+//    no box bounds it, min > max where it misses the receivers' box), for screen rectangles and
+//    tile bins.
 struct ExactHulls {
     std::vector<GpuWedgeVertex> vertices; // wedge = the edge's index
     std::vector<uint32_t> far_indices, near_indices;
     std::vector<uint32_t> unbounded;
+    std::vector<glm::vec4> boxes;
     void clear() {
         vertices.clear();
         far_indices.clear();
         near_indices.clear();
         unbounded.clear();
+        boxes.clear();
     }
 };
-
-// A bound of an edge's influence region inside the receivers' box without its hull (for edges
-// exact_influence_wedge cannot bound): every point y + t(y - q) in the box has t <= T = (the box's
-// farthest corner from the edge) / (the edge's distance from the light's centre - r), so the
-// region lies in the box of a, b, a + T(a - c), b + T(b - c) grown by T·r. Its screen rectangle in
-// NDC; false when it may cover the whole screen (an edge through the light, a corner behind the
-// eye); `empty` when the region misses the box.
-bool exact_screen_bounds(const GpuExactEdge& edge, const ShadowLight& light,
-                         glm::vec3 receivers_min, glm::vec3 receivers_max,
-                         const glm::mat4& view_proj, glm::vec2& ndc_min, glm::vec2& ndc_max,
-                         bool& empty);
 
 void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
                        glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
                        float near_radius, ExactHulls& out);
+
+// A world box of an edge's influence region inside the receivers' box without its hull (for the
+// edges exact_influence_wedge cannot bound): every point y + t(y - q) in the box has t <= T =
+// (the box's farthest corner from the edge) / (the edge's distance from the light's centre - r),
+// so the region lies in the box of a, b, a + T(a - c), b + T(b - c) grown by T·r. False when no
+// box bounds it (the edge passes through the light, or the receivers' box is unknown); lo > hi
+// when it misses the receivers' box.
+bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::vec3 receivers_min,
+                      glm::vec3 receivers_max, glm::vec3& lo, glm::vec3& hi);
+
+// The NDC rectangle of a world box's part in front of the eye (clip w > 1e-4, nearer than
+// anything drawn): the projections of its corners there and of its edges' crossings of that
+// plane. An empty rectangle (min > max) when all of it is behind.
+void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
+                   glm::vec2& ndc_max);
 
 // Screen tiles of the exact pass: per tile the edges whose influence region (the points from
 // which the edge's projection reaches the light, inside the receivers' box) can cover one of its
@@ -142,15 +154,13 @@ struct ExactTiles {
     int tiles_x = 0, tiles_y = 0;
     std::vector<uint32_t> offsets; // tiles_x * tiles_y + 1
     std::vector<uint32_t> items;
-    std::vector<glm::ivec4> rects;  // scratch: per edge its tile rectangle [x0, y0, x1, y1)
+    std::vector<glm::ivec4> rects; // scratch: per edge its tile rectangle [x0, y0, x1, y1)
     std::vector<uint32_t> scratch; // fill cursors
 };
 
-// Bins `edges` of one light into tiles of `tile` pixels over a width x height viewport.
-// view_proj maps world to clip space (any depth convention); receivers_min/max bound every point
-// a pixel can show (an empty box, min > max: unknown, every edge goes to every tile).
-void bin_exact_edges(std::span<const GpuExactEdge> edges, const ShadowLight& light,
-                     glm::vec3 receivers_min, glm::vec3 receivers_max, const glm::mat4& view_proj,
-                     int width, int height, int tile, ExactTiles& out);
+// Bins one light's edges by their world boxes (ExactHulls::boxes, 2 per edge) into tiles of `tile`
+// pixels over a width x height viewport; view_proj maps world to clip space.
+void bin_exact_edges(std::span<const glm::vec4> boxes, const glm::mat4& view_proj, int width,
+                     int height, int tile, ExactTiles& out);
 
 } // namespace penumbra::shadow

@@ -63,13 +63,13 @@ struct CasterShadow {
     bool light_inside = false; // the light centre is inside this closed caster (enclosure.hpp)
     std::vector<SilhouetteEdge> silhouette;
     SilhouetteLoops loops;
-    WedgeOutput wedges;            // wedges, GPU wedges, hulls (indices local to this pair)
-    std::vector<glm::vec4> volume; // the hard shadow volume (BuildSettings::build_volumes)
+    WedgeOutput wedges;                    // wedges, GPU wedges, hulls (indices local to this pair)
+    std::vector<glm::vec4> volume;         // the hard shadow volume (BuildSettings::build_volumes)
     std::vector<GpuExactEdge> exact_edges; // potential silhouette edges (build_exact)
     ExactHulls exact_hulls;                // their influence hulls (edge indices local)
-    int eye_caps = 0;              // caps crossed by the segment light -> eye
-    double silhouette_ms = 0.0;    // facing + edges + loops
-    double wedge_ms = 0.0;         // wedges + packing + hulls + volume
+    int eye_caps = 0;                      // caps crossed by the segment light -> eye
+    double silhouette_ms = 0.0;            // facing + edges + loops
+    double wedge_ms = 0.0;                 // wedges + packing + hulls + volume
 };
 
 // Working memory of one pair job.
@@ -140,11 +140,12 @@ struct FrameShadows {
     // infinity, w = 0), two triangles wound counter-clockwise seen from outside the volume: the
     // LI pass can count the hard part by rasterizing them (WedgePassOptions::split_hard).
     std::vector<glm::vec4> quad_vertices;
-    std::vector<glm::vec3> silhouette_lines; // 2 points per silhouette edge (debug view)
-    std::vector<GpuExactEdge> exact_edges;   // every light's potential silhouette edges
+    std::vector<glm::vec3> silhouette_lines;    // 2 points per silhouette edge (debug view)
+    std::vector<GpuExactEdge> exact_edges;      // every light's potential silhouette edges
     std::vector<GpuWedgeVertex> exact_vertices; // their hulls' vertices (wedge = local edge)
     std::vector<uint32_t> exact_indices;        // hull triangles into exact_vertices
     std::vector<uint32_t> exact_unbounded;      // per light, local edge indices
+    std::vector<glm::vec4> exact_boxes;         // 2 per edge, as exact_edges (ExactHulls::boxes)
     glm::vec3 eye{0.0f};
     // Bounds every receiver and the eye (BuildSettings::wedges.receivers_*; empty: unknown).
     glm::vec3 receivers_min{1.0f}, receivers_max{-1.0f};

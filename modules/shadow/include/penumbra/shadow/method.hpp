@@ -1,7 +1,7 @@
 // Shadow methods by name: the one place a method string ("wedges", "wedges:falloff", "exact",
-// "exact:N", "hard", "hh:N", "pcss", "none") becomes a ShadowMethod value. The game, the flythrough and the
-// comparison tool parse through here, and penumbra/pipeline/method_setup.hpp turns the value into
-// the renderer's pass and the shadow system's switches. No GL.
+// "exact:N", "hard", "hh:N", "pcss", "none") becomes a ShadowMethod value. The game, the flythrough
+// and the comparison tool parse through here, and penumbra/pipeline/method_setup.hpp turns the
+// value into the renderer's pass and the shadow system's switches. No GL.
 #pragma once
 
 #include "penumbra/core/error.hpp"

@@ -3,12 +3,15 @@
 // camera's count); then the edges that matter at each pixel, gathered by one of two
 // accumulations; then one full-screen resolve that counts each light sample's depth complexity
 // over them.
-//  - Lists (default): the edges' influence hulls rasterized against the scene depth, each
-//    fragment whose point the edge can change pushing it onto the pixel's linked list.
-//  - Tiles: the edges binned into screen tiles on the CPU (bin_exact_edges); every pixel walks
-//    its tile's bin. No list pass, but every pixel tests every edge of its tile.
-// README.md ("Beyond the paper: exact") has the measurements that chose Lists. Writes the same LI layers as every method: layer k = 255·V of light k, the
-// mix layer the sum of 255/n·V (each light clamped on its own, no cross-light subtraction).
+//  - Hulls (default): the edges' influence hulls rasterized against the scene depth, each
+//    fragment whose point the edge can change pushing it onto the pixel's linked list (edges
+//    without a hull: their region's screen rectangle).
+//  - Tiles: the edges binned into screen tiles on the CPU by their regions' boxes
+//    (bin_exact_edges); every pixel walks its tile's bin. No list pass, but every pixel tests
+//    every edge of its tile.
+// README.md ("Beyond the paper: exact") has the measurements that chose Hulls. Writes the same LI
+// layers as every method: layer k = 255·V of light k, the mix layer the sum of 255/n·V (each light
+// clamped on its own, no cross-light subtraction).
 #pragma once
 
 #include "penumbra/gpu/buffer.hpp"
@@ -26,19 +29,19 @@
 namespace penumbra::shadow {
 
 // The samples and the closed form are LiSettings' (the point query reads them too).
-enum class ExactAccumulation { Lists, Tiles };
+enum class ExactAccumulation { Hulls, Tiles };
 
 struct ExactPassOptions {
-    ExactAccumulation accumulation = ExactAccumulation::Lists;
+    ExactAccumulation accumulation = ExactAccumulation::Hulls;
     int tile = 16; // Tiles: the bins' size in pixels
 };
 
 // Per frame: where the pass's CPU time went and how much work the bins hold.
 struct ExactPassStats {
-    double bin_ms = 0.0;    // Tiles: binning, every light
-    double upload_ms = 0.0; // edges, quads, hulls, bins
-    size_t edges = 0;       // potential silhouette edges, every light
-    size_t bin_entries = 0; // Tiles: (tile, edge) pairs, every light
+    double bin_ms = 0.0;     // Tiles: binning, every light
+    double upload_ms = 0.0;  // edges, quads, hulls, bins
+    size_t edges = 0;        // potential silhouette edges, every light
+    size_t bin_entries = 0;  // Tiles: (tile, edge) pairs, every light
     uint32_t list_nodes = 0; // Lists: the largest light's (pixel, edge) pairs last frame
 };
 
@@ -69,10 +72,10 @@ private:
     ExactPassStats stats_;
     gpu::ProgramHandle quad_program_, list_program_, resolve_program_;
     int program_words_ = 0; // the resolve's EXACT_WORDS
-    ExactAccumulation program_accumulation_ = ExactAccumulation::Lists;
+    ExactAccumulation program_accumulation_ = ExactAccumulation::Hulls;
     bool program_failed_ = false;
-    gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_,
-        tile_items_, pattern_, nodes_;
+    gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_, tile_items_,
+        pattern_, nodes_;
     uint32_t node_capacity_ = 0;
     int pattern_samples_ = 0;
     gpu::VertexArray quad_vao_, hull_vao_, rect_vao_, empty_vao_;
