@@ -7,9 +7,6 @@
 #include "penumbra/shadow/exact.hpp"
 #include "penumbra/shadow/method.hpp"
 
-#include <glm/ext/matrix_clip_space.hpp>
-#include <glm/ext/matrix_transform.hpp>
-
 #include <cmath>
 #include <random>
 
@@ -193,42 +190,70 @@ TEST(ExactClosedForm, StraightEdgeMatchesTheCircularSegment) {
     EXPECT_LT(sum / n, 0.002);
 }
 
-TEST(ExactTiles, BinnedEdgesGiveTheUnbinnedModel) {
+// Every probe point where an edge alone changes a sample's count lies in that edge's region box
+// (the screen rectangles of edges without a hull come from it), and some edges have hulls.
+TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
     Scene s;
     s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
     s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
     const ShadowLight light{{-0.5f, 4.5f, 0.8f}, 0.8f};
     s.build(light);
-    const int width = 160, height = 120, tile = 16;
-    const glm::vec3 eye(4.0f, 5.0f, 6.0f);
-    const glm::mat4 view_proj = glm::perspective(0.9f, float(width) / float(height), 0.1f, 100.0f) *
-                                glm::lookAt(eye, glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
-    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
     ExactHulls hulls;
     build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
     ASSERT_EQ(hulls.boxes.size(), 2 * s.edges.size());
-    ExactTiles tiles;
-    bin_exact_edges(hulls.boxes, view_proj, width, height, tile, tiles);
-    ASSERT_EQ(tiles.offsets.size(), size_t(tiles.tiles_x * tiles.tiles_y + 1));
-    EXPECT_LT(tiles.items.size(), s.edges.size() * size_t(tiles.tiles_x * tiles.tiles_y) / 4)
-        << "bins should be much smaller than every edge in every tile";
-    int checked = 0;
-    std::vector<GpuExactEdge> in_tile;
-    for (glm::vec3 p : probe_points(2.9f, 30, 3)) {
-        const glm::vec4 clip = view_proj * glm::vec4(p, 1.0f);
-        const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(width, height);
-        if (clip.w <= 0.0f || px.x < 0 || px.y < 0 || px.x >= width || px.y >= height) continue;
-        const int t = int(px.y) / tile * tiles.tiles_x + int(px.x) / tile;
-        in_tile.clear();
-        for (uint32_t i = tiles.offsets[t]; i < tiles.offsets[t + 1]; ++i)
-            in_tile.push_back(s.edges[tiles.items[i]]);
-        const ExactOptions o{.samples = 64, .closed_form = false};
-        EXPECT_EQ(exact_visibility(p, light, in_tile, s.h(p), o),
-                  exact_visibility(p, light, s.edges, s.h(p), o))
-            << p.x << " " << p.y << " " << p.z;
-        ++checked;
+    EXPECT_GT(hulls.far_indices.size(), 0u);
+    int checked = 0, outside = 0;
+    const ExactOptions o{.samples = 64, .closed_form = false};
+    for (glm::vec3 p : probe_points(2.9f, 16, 3))
+        for (size_t e = 0; e < s.edges.size(); ++e) {
+            if (exact_visibility(p, light, {&s.edges[e], 1}, 0, o) == 1.0f) continue;
+            ++checked;
+            const glm::vec4 blo = hulls.boxes[2 * e], bhi = hulls.boxes[2 * e + 1];
+            if (blo.w != 0.0f) continue; // unbounded: every pixel visits it
+            outside += !(glm::all(glm::lessThanEqual(glm::vec3(blo) - 1e-4f, p)) &&
+                         glm::all(glm::lessThanEqual(p, glm::vec3(bhi) + 1e-4f)));
+        }
+    EXPECT_GT(checked, 200);
+    EXPECT_EQ(outside, 0);
+}
+
+} // namespace
+} // namespace penumbra::shadow
+
+namespace penumbra::shadow {
+namespace {
+
+// Every point where one edge changes a sample's count lies in that edge's influence wedge.
+TEST(ExactInfluence, WedgeHoldsEveryPointTheEdgeChanges) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int checked = 0, missed = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const ShadowLight light{{u(rng), 4.0f + u(rng), u(rng)}, 0.3f + 0.3f * (u(rng) + 1.0f)};
+        const glm::vec3 a(u(rng), 1.5f + 0.5f * u(rng), u(rng));
+        const glm::vec3 b = a + 0.6f * glm::vec3(u(rng), 0.5f * u(rng), u(rng));
+        // Two triangles folding about the edge so that it is a silhouette from most points.
+        GpuExactEdge e{glm::vec4(a, 0), glm::vec4(b, 0), glm::vec4(0), glm::vec4(0)};
+        const glm::vec3 n0 = glm::normalize(glm::cross(b - a, glm::vec3(u(rng), u(rng), u(rng))));
+        e.plane_fwd = glm::vec4(n0, -glm::dot(n0, a)); // open edge: the other plane zero
+        Wedge w;
+        if (!exact_influence_wedge(a, b, light, w)) continue;
+        for (int i = 0; i < 2000; ++i) {
+            const glm::vec3 p(3.0f * u(rng), 1.0f + 1.0f * u(rng), 3.0f * u(rng));
+            const float v =
+                exact_visibility(p, light, {&e, 1}, 0, {.samples = 64, .closed_form = false});
+            if (v == 1.0f) continue;
+            ++checked;
+            const float worst = std::max({glm::dot(glm::vec3(w.front), p) + w.front.w,
+                                          glm::dot(glm::vec3(w.back), p) + w.back.w,
+                                          glm::dot(glm::vec3(w.left), p) + w.left.w,
+                                          glm::dot(glm::vec3(w.right), p) + w.right.w});
+            missed += worst > 1e-4f;
+        }
     }
-    EXPECT_GT(checked, 300);
+    EXPECT_GT(checked, 1000);
+    EXPECT_EQ(missed, 0);
 }
 
 } // namespace

@@ -4,8 +4,8 @@
 // Every sample starts at the hard count h from the light's centre (the quads' pass); each edge
 // that is a silhouette from the scene point and whose projection crosses the light moves the
 // samples behind it by ±1. Counters are bit-sliced, 4 bits per sample (mod 16), one 32-bit word
-// per 32 samples and bit plane. The edges come from the pixel's list (the list pass), or with
-// EXACT_TILES from its screen tile's bin; the unbounded ones from their own list.
+// per 32 samples and bit plane. The edges come from the pixel's list (exact_list.frag) and the
+// list of edges no screen rectangle bounds.
 #include "../frame.glsl"
 #include "exact_eval.glsl"
 
@@ -19,19 +19,12 @@ layout(binding = 3) uniform sampler2D u_hard;        // 1 - h: the quads' count,
 layout(std430, binding = 1) readonly buffer Edges { ExactEdge edges[]; };
 layout(std430, binding = 6) readonly buffer Unbounded { uint unbounded[]; };
 layout(std430, binding = 7) readonly buffer Pattern { vec2 pattern[]; }; // unit-disk samples
-#ifdef EXACT_TILES
-layout(std430, binding = 5) readonly buffer TileFirst { uint tile_first[]; };
-layout(std430, binding = 9) readonly buffer TileItems { uint tile_items[]; };
-uniform int u_tile; // tile size in pixels
-uniform int u_tiles_x;
-#else
 layout(r32ui, binding = 0) uniform readonly uimage2D u_heads;
 layout(std430, binding = 8) readonly buffer Nodes {
     uint count;
     uint capacity;
     uvec2 nodes[];
 };
-#endif
 
 uniform vec4 u_light;      // centre, radius
 uniform uint u_edge_first; // this light's first edge in `edges`
@@ -125,14 +118,8 @@ void main() {
     }
     int h = int(round(1.0 - texelFetch(u_hard, px, 0).r));
     float v = h <= 0 ? 1.0 : 0.0; // no edge crosses the light from here: the hard count decides
-#ifdef EXACT_TILES
-    int tile = (px.y / u_tile) * u_tiles_x + px.x / u_tile;
-    uint first = tile_first[tile], last = tile_first[tile + 1];
-    bool any = first < last;
-#else
     uint head = imageLoad(u_heads, px).r;
     bool any = head != ~0u || u_unbounded_count > 0u;
-#endif
     LightFrame f;
     vec3 p = exact_point(gl_FragCoord.xy, depth);
     // A loop rather than an if: llvmpipe runs a divergent branch's body with the lanes masked
@@ -145,15 +132,10 @@ void main() {
             c2[i] = (h & 4) != 0 ? ~0u : 0u;
             c3[i] = (h & 8) != 0 ? ~0u : 0u;
         }
-#ifdef EXACT_TILES
-        for (uint it = first; it < last; ++it)
-            count_edge(edges[u_edge_first + tile_items[it]], p, f);
-#else
         for (uint n = head; n != ~0u && n < capacity; n = nodes[n].y)
             count_edge(edges[u_edge_first + nodes[n].x], p, f);
         for (uint i = 0u; i < u_unbounded_count; ++i)
             count_edge(edges[u_edge_first + unbounded[u_unbounded_first + i]], p, f);
-#endif
         v = visibility(h, f);
     }
     o_li = u_scale * v;

@@ -140,9 +140,6 @@ int main(int argc, char** argv) {
     cli.add_flag("--li-gate", opt.li_gate,
                  "LI pass: the wedge shader only where a hull can hold the scene point (implies "
                  "--li-split)");
-    cli.add_flag("--exact-tiles", opt.exact_tiles,
-                 "exact: gather each pixel's edges from CPU screen-tile bins instead of the "
-                 "hulls' per-pixel lists");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");
     cli.add_flag("--verbose", opt.verbose, "log debug messages too");
     cli.add_flag("--debug-wedges", opt.debug_wedges, "draw wedge hulls and silhouette edges");

@@ -39,7 +39,6 @@ struct Options {
     bool progress = true;
     bool falloff = false;                   // s' = 3s^2 - 2s^3
     bool li_split = false, li_gate = false; // the LI pass's fill switches (WedgePassOptions)
-    bool exact_tiles = false;               // exact: tile bins instead of per-pixel lists
     bool quiet = false;
     bool verbose = false;
     bool debug_wedges = false; // wedge hull wireframes and silhouettes over the image

@@ -11,7 +11,6 @@
 #include "penumbra/app/app.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/camera_path.hpp"
-#include "penumbra/shadow/exact_pass.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 
 #include <filesystem>
@@ -39,7 +38,6 @@ struct RunSpec {
     bool li_per_light = false; // LI mode: per-light layers instead of the 255/n mix
     bool falloff = false;
     shadow::WedgePassOptions wedge_pass; // the LI pass's fill switches
-    shadow::ExactPassOptions exact_pass; // the exact pass's accumulation
     bool debug_wedges = false, debug_li = false;
     bool thumbnails = true;
     int thumbnail_width = 192;

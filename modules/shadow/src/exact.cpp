@@ -1,5 +1,5 @@
 // The exact method's CPU half: potential silhouette edges, the depth-complexity model of V, its
-// ray-cast reference and the screen-tile binning of the GPU pass.
+// ray-cast reference and the edges' influence regions for the GPU pass's lists.
 #include "penumbra/shadow/exact.hpp"
 
 #include "penumbra/shadow/frame.hpp"
@@ -269,7 +269,14 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
     const float line_distance = glm::length(n);
     if (!(line_distance > light.radius * 1.001f)) return false;
     w.quad_normal = n / line_distance;
-    const glm::vec3 f = c - light.radius * w.quad_normal, bk = c + light.radius * w.quad_normal;
+    // The planes through the edge's line tangent to the sphere: the plane through the line and c
+    // turned by asin(r / d) about the line, d the line's distance from c. They pass through
+    // c ∓ r'·n with r' = r·d / sqrt(d² - r²) (the paper's wedges use c ∓ r·n, turned by only
+    // atan(r / d): not conservative).
+    const float grow =
+        line_distance / std::sqrt(line_distance * line_distance - light.radius * light.radius);
+    const float reach = light.radius * grow;
+    const glm::vec3 f = c - reach * w.quad_normal, bk = c + reach * w.quad_normal;
     const glm::vec3 nf = glm::normalize(glm::cross(a - f, w.edge_dir));
     const glm::vec3 nb = glm::normalize(glm::cross(w.edge_dir, a - bk));
     w.front = glm::vec4(nf, -glm::dot(nf, a));
@@ -303,16 +310,6 @@ bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 l
     return true;
 }
 
-// Tiles [x0, y0, x1, y1) covering an NDC rectangle.
-glm::ivec4 tile_rect(glm::vec2 lo, glm::vec2 hi, int width, int height, int tile) {
-    const glm::vec2 size{float(width), float(height)};
-    const glm::vec2 plo = (lo * 0.5f + 0.5f) * size, phi = (hi * 0.5f + 0.5f) * size;
-    const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
-    return {std::clamp(int(std::floor(plo.x / float(tile))), 0, tx),
-            std::clamp(int(std::floor(plo.y / float(tile))), 0, ty),
-            std::clamp(int(std::floor(phi.x / float(tile))) + 1, 0, tx),
-            std::clamp(int(std::floor(phi.y / float(tile))) + 1, 0, ty)};
-}
 } // namespace
 
 void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
@@ -436,45 +433,6 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
             }
         }
         out.boxes.insert(out.boxes.end(), {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
-    }
-}
-
-void bin_exact_edges(std::span<const glm::vec4> boxes, const glm::mat4& view_proj, int width,
-                     int height, int tile, ExactTiles& out) {
-    out.tile = tile;
-    out.tiles_x = (width + tile - 1) / tile;
-    out.tiles_y = (height + tile - 1) / tile;
-    const size_t tiles = size_t(out.tiles_x) * size_t(out.tiles_y), edges = boxes.size() / 2;
-    out.rects.resize(edges);
-    out.offsets.assign(tiles + 1, 0);
-    for (size_t i = 0; i < edges; ++i) {
-        glm::ivec4& rect = out.rects[i];
-        const glm::vec4 lo = boxes[2 * i], hi = boxes[2 * i + 1];
-        if (lo.w != 0.0f) {
-            rect = glm::ivec4(0, 0, out.tiles_x, out.tiles_y); // unbounded: every tile
-            continue;
-        }
-        rect = glm::ivec4(0);
-        if (!glm::all(glm::lessThanEqual(glm::vec3(lo), glm::vec3(hi)))) continue;
-        glm::vec2 nlo, nhi;
-        exact_box_ndc(lo, hi, view_proj, nlo, nhi);
-        if (nlo.x <= nhi.x && nlo.y <= nhi.y) rect = tile_rect(nlo, nhi, width, height, tile);
-    }
-    // Counting sort by tile: counts, prefix sums, fill.
-    for (const glm::ivec4& r : out.rects)
-        for (int y = r.y; y < r.w; ++y)
-            for (int x = r.x; x < r.z; ++x)
-                ++out.offsets[size_t(y) * out.tiles_x + x + 1];
-    for (size_t t = 0; t < tiles; ++t)
-        out.offsets[t + 1] += out.offsets[t];
-    out.items.resize(out.offsets[tiles]);
-    std::vector<uint32_t>& cursor = out.scratch;
-    cursor.assign(out.offsets.begin(), out.offsets.end() - 1);
-    for (size_t i = 0; i < out.rects.size(); ++i) {
-        const glm::ivec4& r = out.rects[i];
-        for (int y = r.y; y < r.w; ++y)
-            for (int x = r.x; x < r.z; ++x)
-                out.items[cursor[size_t(y) * out.tiles_x + x]++] = uint32_t(i);
     }
 }
 

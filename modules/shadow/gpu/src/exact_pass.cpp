@@ -42,22 +42,17 @@ render::VisibilityMode ExactLiPass::mode() const {
 
 Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     const int words = sample_count(li_) / 32;
-    const bool tiles = options_.accumulation == ExactAccumulation::Tiles;
-    if (resolve_program_.valid() && program_words_ == words &&
-        program_accumulation_ == options_.accumulation)
-        return {};
+    if (resolve_program_.valid() && program_words_ == words) return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
     if (!q) return q.error();
     auto l = shaders.load("exact_list", {"shadow/exact_hull.vert", "shadow/exact_list.frag"});
     if (!l) return l.error();
-    std::vector<std::string> defines{fmt::format("EXACT_WORDS {}", words)};
-    if (tiles) defines.push_back("EXACT_TILES");
-    auto r = shaders.load(fmt::format("exact_resolve_{}{}", words, tiles ? "_tiles" : ""),
-                          {"fullscreen.vert", "shadow/exact_resolve.frag"}, defines);
+    auto r = shaders.load(fmt::format("exact_resolve_{}", words),
+                          {"fullscreen.vert", "shadow/exact_resolve.frag"},
+                          {fmt::format("EXACT_WORDS {}", words)});
     if (!r) return r.error();
     quad_program_ = *q, list_program_ = *l, resolve_program_ = *r;
     program_words_ = words;
-    program_accumulation_ = options_.accumulation;
     return {};
 }
 
@@ -72,7 +67,7 @@ void ExactLiPass::upload() {
         }
         quads_.update(0, std::span<const glm::vec4>(f.quad_vertices));
     }
-    if (options_.accumulation == ExactAccumulation::Hulls && !f.exact_vertices.empty()) {
+    if (!f.exact_vertices.empty()) {
         bool fresh =
             hull_vertices_.ensure_capacity(f.exact_vertices.size() * sizeof(GpuWedgeVertex));
         hull_vertices_.update(0, std::span<const GpuWedgeVertex>(f.exact_vertices));
@@ -110,8 +105,9 @@ void ExactLiPass::ensure_targets(render::FrameContext& ctx) {
         hard_fbo_.attach_depth(ctx.depth);
         heads_ = gpu::Texture::create_2d(GL_R32UI, w, h);
     }
-    // Room for 8 edges per pixel to begin with; check_list_overflow grows it.
-    const uint32_t want = std::max(node_capacity_, uint32_t(w) * uint32_t(h) * 8u);
+    // check_list_overflow grows the store after a frame that overflowed it.
+    const uint32_t want = std::max(node_capacity_, uint32_t(w) * uint32_t(h) *
+                                                       std::max(options_.nodes_per_pixel, 1u));
     if (!nodes_ || want > node_capacity_) {
         node_capacity_ = want;
         nodes_ = gpu::Buffer::create(kNodesHeader + size_t(want) * 2 * sizeof(uint32_t));
@@ -188,6 +184,8 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     lp.set("u_edge_first", unsigned(r.exact_first));
     heads_.bind_image(0, GL_READ_WRITE);
     nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
+    depth_copy_.texture().bind(2);
+    if (edges_) edges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     hard_fbo_.bind_and_viewport();
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthMask(GL_FALSE);
@@ -223,20 +221,6 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
-void ExactLiPass::bin_tiles(render::FrameContext& ctx, const LightShadowRange& r) {
-    Stopwatch bin;
-    bin_exact_edges(std::span(frame_.exact_boxes).subspan(2 * r.exact_first, 2 * r.exact_count),
-                    ctx.camera.view_proj, ctx.depth.width(), ctx.depth.height(), options_.tile,
-                    tiles_);
-    stats_.bin_ms += bin.elapsed_ms();
-    stats_.bin_entries += tiles_.items.size();
-    Stopwatch up;
-    upload_to(tile_first_, tiles_.offsets);
-    if (tiles_.items.empty()) tiles_.items.push_back(0); // bound, never read: offsets are 0
-    upload_to(tile_items_, tiles_.items);
-    stats_.upload_ms += up.elapsed_ms();
-}
-
 void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
                           gpu::Framebuffer& target, float scale, float mix_scale) {
     target.bind_and_viewport();
@@ -249,15 +233,8 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     p.set("u_closed_form", li_.exact_closed_form);
     p.set("u_scale", scale);
     p.set("u_mix_scale", mix_scale);
-    if (options_.accumulation == ExactAccumulation::Tiles) {
-        p.set("u_tile", tiles_.tile);
-        p.set("u_tiles_x", tiles_.tiles_x);
-        tile_first_.bind_base(GL_SHADER_STORAGE_BUFFER, 5);
-        tile_items_.bind_base(GL_SHADER_STORAGE_BUFFER, 9);
-    } else {
-        heads_.bind_image(0, GL_READ_ONLY);
-        nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
-    }
+    heads_.bind_image(0, GL_READ_ONLY);
+    nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
     if (edges_) edges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     unbounded_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
     pattern_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
@@ -303,10 +280,11 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     depth_copy_.update(ctx);
     ensure_targets(ctx);
     glDisable(GL_FRAMEBUFFER_SRGB);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
     const size_t n = frame_.lights.size();
     const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
     const bool per_light = li_.mode != LiMode::Mix, mix = li_.mode != LiMode::PerLight;
-    const bool lists = options_.accumulation != ExactAccumulation::Tiles;
     if (mix) {
         ctx.li_fbos[render::kMixLayer].bind_and_viewport();
         ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(n > 0 ? 0.0f : 255.0f));
@@ -316,10 +294,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
         hard_count(ctx, r);
-        if (lists)
-            build_lists(ctx, r);
-        else
-            bin_tiles(ctx, r);
+        build_lists(ctx, r);
         gpu::Framebuffer* target = &ctx.li_fbos[render::kMixLayer];
         if (per_light && mix) {
             // One resolve into two targets. Rebuilt each frame: never stale when the renderer
@@ -337,7 +312,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         }
         resolve(ctx, r, *target, per_light ? 255.0f : mix_scale,
                 per_light && mix ? mix_scale : 0.0f);
-        if (lists) check_list_overflow();
+        check_list_overflow();
         ctx.timer.end();
     }
     glEnable(GL_DEPTH_TEST);

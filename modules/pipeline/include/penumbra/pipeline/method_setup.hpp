@@ -22,7 +22,7 @@ namespace penumbra::pipeline {
 struct MethodOptions {
     shadow::PcssOptions pcss = {};            // pcss's parameters (li_mode replaced by li().mode)
     shadow::WedgePassOptions wedge_pass = {}; // the wedges' fill switches
-    shadow::ExactPassOptions exact_pass = {}; // exact's accumulation
+    shadow::ExactPassOptions exact_pass = {}; // exact's list store
     bool lit_li = false; // none: still fill every LI layer with 255 (LI dumps read "fully lit")
 };
 

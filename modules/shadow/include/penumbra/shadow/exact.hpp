@@ -29,7 +29,6 @@
 #include "penumbra/shadow/silhouette.hpp"
 #include "penumbra/shadow/wedge.hpp"
 
-#include <glm/ext/vector_int4.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -110,8 +109,8 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
 //    near_indices, drawn with back faces and no depth test; edges with no bounded hull to
 //    `unbounded`.
 //  - a world box of that region per edge (boxes[2i], boxes[2i + 1]: min and max; min.w = 1 where
-//    no box bounds it, min > max where it misses the receivers' box), for screen rectangles and
-//    tile bins.
+//    no box bounds it, min > max where it misses the receivers' box): the screen rectangles of
+//    the edges with no hull.
 struct ExactHulls {
     std::vector<GpuWedgeVertex> vertices; // wedge = the edge's index
     std::vector<uint32_t> far_indices, near_indices;
@@ -144,23 +143,5 @@ bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::v
 // plane. An empty rectangle (min > max) when all of it is behind.
 void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
                    glm::vec2& ndc_max);
-
-// Screen tiles of the exact pass: per tile the edges whose influence region (the points from
-// which the edge's projection reaches the light, inside the receivers' box) can cover one of its
-// pixels. Conservative. `items` holds the edges' indices into the span given, tile by tile;
-// tile t's are items[offsets[t], offsets[t + 1]).
-struct ExactTiles {
-    int tile = 16;
-    int tiles_x = 0, tiles_y = 0;
-    std::vector<uint32_t> offsets; // tiles_x * tiles_y + 1
-    std::vector<uint32_t> items;
-    std::vector<glm::ivec4> rects; // scratch: per edge its tile rectangle [x0, y0, x1, y1)
-    std::vector<uint32_t> scratch; // fill cursors
-};
-
-// Bins one light's edges by their world boxes (ExactHulls::boxes, 2 per edge) into tiles of `tile`
-// pixels over a width x height viewport; view_proj maps world to clip space.
-void bin_exact_edges(std::span<const glm::vec4> boxes, const glm::mat4& view_proj, int width,
-                     int height, int tile, ExactTiles& out);
 
 } // namespace penumbra::shadow

@@ -1,17 +1,12 @@
 // The exact method's GPU pass (exact.hpp is the model): per light, the hard count h from the
 // light's centre by the edge wedges' quads (additive ±1 against the scene depth, cleared to the
-// camera's count); then the edges that matter at each pixel, gathered by one of two
-// accumulations; then one full-screen resolve that counts each light sample's depth complexity
-// over them.
-//  - Hulls (default): the edges' influence hulls rasterized against the scene depth, each
-//    fragment whose point the edge can change pushing it onto the pixel's linked list (edges
-//    without a hull: their region's screen rectangle).
-//  - Tiles: the edges binned into screen tiles on the CPU by their regions' boxes
-//    (bin_exact_edges); every pixel walks its tile's bin. No list pass, but every pixel tests
-//    every edge of its tile.
-// README.md ("Beyond the paper: exact") has the measurements that chose Hulls. Writes the same LI
-// layers as every method: layer k = 255·V of light k, the mix layer the sum of 255/n·V (each light
-// clamped on its own, no cross-light subtraction).
+// camera's count); then each pixel's list of the edges that matter there: the edges' influence
+// hulls rasterized against the scene depth, each fragment whose point the edge can change
+// pushing the edge onto the pixel's linked list (edges without a hull: their region's screen
+// rectangle); then one full-screen resolve that counts each light sample's depth complexity over
+// the pixel's list. README.md ("Beyond the paper: exact") has the accumulations measured. Writes
+// the same LI layers as every method: layer k = 255·V of light k, the mix layer the sum of 255/n·V
+// (each light clamped on its own, no cross-light subtraction).
 #pragma once
 
 #include "penumbra/gpu/buffer.hpp"
@@ -29,20 +24,16 @@
 namespace penumbra::shadow {
 
 // The samples and the closed form are LiSettings' (the point query reads them too).
-enum class ExactAccumulation { Hulls, Tiles };
-
 struct ExactPassOptions {
-    ExactAccumulation accumulation = ExactAccumulation::Hulls;
-    int tile = 16; // Tiles: the bins' size in pixels
+    // List nodes per pixel to begin with (the store grows after a frame that overflows it).
+    uint32_t nodes_per_pixel = 8;
 };
 
-// Per frame: where the pass's CPU time went and how much work the bins hold.
+// Per frame: the pass's CPU time and how much its lists hold.
 struct ExactPassStats {
-    double bin_ms = 0.0;     // Tiles: binning, every light
-    double upload_ms = 0.0;  // edges, quads, hulls, bins
+    double upload_ms = 0.0;  // edges, quads, hulls
     size_t edges = 0;        // potential silhouette edges, every light
-    size_t bin_entries = 0;  // Tiles: (tile, edge) pairs, every light
-    uint32_t list_nodes = 0; // Lists: the largest light's (pixel, edge) pairs last frame
+    uint32_t list_nodes = 0; // the largest light's (pixel, edge) pairs
 };
 
 class ExactLiPass : public render::VisibilityPass {
@@ -60,7 +51,6 @@ private:
     void upload();
     void hard_count(render::FrameContext& ctx, const LightShadowRange& r);
     void build_lists(render::FrameContext& ctx, const LightShadowRange& r);
-    void bin_tiles(render::FrameContext& ctx, const LightShadowRange& r);
     void resolve(render::FrameContext& ctx, const LightShadowRange& r, gpu::Framebuffer& target,
                  float scale, float mix_scale);
     void ensure_targets(render::FrameContext& ctx);
@@ -72,7 +62,6 @@ private:
     ExactPassStats stats_;
     gpu::ProgramHandle quad_program_, list_program_, resolve_program_;
     int program_words_ = 0; // the resolve's EXACT_WORDS
-    ExactAccumulation program_accumulation_ = ExactAccumulation::Hulls;
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_, tile_items_,
         pattern_, nodes_;
@@ -88,7 +77,6 @@ private:
     gpu::Texture hard_;
     gpu::Framebuffer hard_fbo_;
     std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
-    ExactTiles tiles_;
 };
 
 } // namespace penumbra::shadow

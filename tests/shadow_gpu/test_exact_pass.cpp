@@ -1,0 +1,164 @@
+// The exact method's GPU pass against its CPU model (the point query the game reads), against the
+// brute-force solid-angle reference, against the hard volumes for a point light, and its two
+// accumulations against each other.
+#include "../render/scene_fixture.hpp"
+#include "gpu/gl_fixture.hpp"
+
+#include "penumbra/core/jobs.hpp"
+#include "penumbra/ecs/registry.hpp"
+#include "penumbra/pipeline/frame_pipeline.hpp"
+#include "penumbra/render/renderer.hpp"
+#include "penumbra/scene/instantiate.hpp"
+#include "penumbra/shadow/exact_pass.hpp"
+#include "penumbra/shadow/reference.hpp"
+#include "penumbra/shadow/visibility.hpp"
+#include "testing/paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace penumbra;
+
+namespace {
+
+class ExactPassTest : public test::GlTest {
+protected:
+    struct Rig {
+        ecs::Registry reg;
+        std::unique_ptr<render::Renderer> renderer;
+        std::unique_ptr<pipeline::FramePipeline> frame;
+        scene::CameraView view;
+        int w = 0, h = 0;
+        shadow::ShadowSystem& shadows() { return frame->shadows(); }
+    };
+
+    std::unique_ptr<Rig> make(test::FixtureOptions fo, int w, int h, const char* method,
+                              shadow::ExactPassOptions exact = {}) {
+        auto rig = std::make_unique<Rig>();
+        scene::instantiate(rig->reg, test::make_test_scene(fo));
+        render::RendererOptions o;
+        o.width = w, o.height = h;
+        o.shader_dirs = {test::content_dir() / "shaders"};
+        o.hot_reload = false;
+        auto r = render::Renderer::create(o);
+        EXPECT_TRUE(r) << (r ? "" : r.error().message);
+        if (!r) return nullptr;
+        rig->renderer = std::move(*r);
+        rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
+        rig->frame->li().mode = shadow::LiMode::Both;
+        auto m = shadow::parse_shadow_method(method);
+        EXPECT_TRUE(m);
+        EXPECT_TRUE(rig->frame->set_method(*m, {.exact_pass = exact}));
+        rig->view = test::fixture_view(rig->reg, w, h);
+        rig->w = w, rig->h = h;
+        return rig;
+    }
+    void run(Rig& rig) { rig.frame->run(rig.reg, jobs_, rig.view); }
+    // World position of pixel i (top row first) or nothing where no surface was hit.
+    static std::optional<glm::vec3> world(const Rig& rig, const std::vector<float>& depth,
+                                          size_t i) {
+        if (depth[i] <= 0.0f) return std::nullopt;
+        const int x = int(i % size_t(rig.w)), y = int(i / size_t(rig.w));
+        const glm::vec4 ndc((float(x) + 0.5f) / float(rig.w) * 2 - 1,
+                            (float(rig.h - 1 - y) + 0.5f) / float(rig.h) * 2 - 1, depth[i], 1);
+        const glm::vec4 wp = rig.view.inv_view_proj * ndc;
+        return glm::vec3(wp) / wp.w;
+    }
+    JobSystem jobs_{1};
+};
+
+// The image is the model: per pixel the GPU's V and the CPU point query at the pixel's point.
+TEST_F(ExactPassTest, MatchesTheCpuModel) {
+    auto rig = make({0.4f, 2, true}, 128, 96, "exact");
+    ASSERT_TRUE(rig);
+    run(*rig);
+    const auto depth = rig->renderer->read_depth();
+    for (int k = 0; k < 2; ++k) {
+        const auto li = rig->renderer->read_li(k);
+        double sum = 0.0;
+        int n = 0, off = 0, penumbra = 0;
+        for (size_t i = 0; i < li.size(); i += 2) {
+            const auto p = world(*rig, depth, i);
+            if (!p) continue;
+            // Off the surface a hair towards the camera: a point on a light-facing cap would count
+            // it as crossed.
+            const glm::vec3 q = *p + glm::normalize(rig->view.position - *p) * 1e-3f;
+            const double cpu = rig->shadows().visibility(size_t(k), q);
+            const double e = std::abs(li[i] / 255.0 - cpu);
+            sum += e, ++n;
+            off += e > 0.02;
+            penumbra += cpu > 0.02 && cpu < 0.98;
+        }
+        std::printf(
+            "light %d: exact GPU vs CPU model over %d px (%d penumbra): mean %.5f, %d off\n", k, n,
+            penumbra, sum / n, off);
+        EXPECT_GT(penumbra, 50);
+        EXPECT_LT(sum / n, 0.003);
+        EXPECT_LT(double(off) / n, 0.01); // ties where a sample ray grazes an edge
+    }
+}
+
+// exact:256 against 48² stratified rays per pixel, the bound the Heckbert/Herf pass meets.
+TEST_F(ExactPassTest, MatchesTheBruteForceSolidAngleReference) {
+    auto rig = make({0.4f, 2, true}, 96, 72, "exact:256");
+    ASSERT_TRUE(rig);
+    run(*rig);
+    const auto depth = rig->renderer->read_depth();
+    shadow::RayOccluders occ;
+    rig->reg.view<scene::WorldGeometry>().each([&](scene::WorldGeometry& g) {
+        if (g.casts_shadows) occ.add(g.positions, g.indices);
+    });
+    const auto& lights = rig->renderer->lights();
+    ASSERT_EQ(lights.size(), 2u);
+    for (int k = 0; k < 2; ++k) {
+        const auto li = rig->renderer->read_li(k);
+        const shadow::ShadowLight light{lights[size_t(k)].position, lights[size_t(k)].radius};
+        double sum = 0, pen_sum = 0;
+        int n = 0, penumbra = 0;
+        for (size_t i = 0; i < li.size(); i += 3) {
+            const auto p = world(*rig, depth, i);
+            if (!p) continue;
+            const glm::vec3 q = *p + glm::normalize(rig->view.position - *p) * 1e-3f;
+            const double ref = shadow::reference_visibility(occ, light, q, {48, 5});
+            const double e = std::abs(li[i] / 255.0 - ref);
+            if (ref > 0.02 && ref < 0.98) ++penumbra, pen_sum += e;
+            sum += e, ++n;
+        }
+        std::printf("light %d: exact:256 vs 48^2 rays over %d px: mean %.4f, penumbra (%d px) "
+                    "mean %.4f\n",
+                    k, n, sum / n, penumbra, pen_sum / std::max(penumbra, 1));
+        EXPECT_GT(penumbra, 20);
+        EXPECT_LT(sum / n, 0.01);
+    }
+}
+
+// A point light has no penumbra: exact is the hard shadow.
+TEST_F(ExactPassTest, WithRadiusZeroIsTheHardShadow) {
+    auto hard = make({0.0f, 1, true}, 160, 120, "hard");
+    auto exact = make({0.0f, 1, true}, 160, 120, "exact");
+    ASSERT_TRUE(hard && exact);
+    run(*hard);
+    run(*exact);
+    const auto a = hard->renderer->read_li(0), b = exact->renderer->read_li(0);
+    size_t differ = 0, shadowed = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+        differ += std::abs(a[i] - b[i]) > 127.0f, shadowed += a[i] < 127.0f;
+    EXPECT_GT(shadowed, 200u);
+    EXPECT_LE(double(differ) / double(a.size()), 0.002);
+}
+
+// Each light's V clamped on its own, 255/n each: the mix is the per-light layers' mean.
+TEST_F(ExactPassTest, MixIsTheMeanOfTheLights) {
+    auto rig = make({0.3f, 2, true}, 64, 48, "exact");
+    ASSERT_TRUE(rig);
+    run(*rig);
+    const auto l0 = rig->renderer->read_li(0), l1 = rig->renderer->read_li(1);
+    const auto mix = rig->renderer->read_li(render::kMixLayer);
+    double max_err = 0;
+    for (size_t i = 0; i < mix.size(); ++i)
+        max_err = std::max(max_err, double(std::abs(mix[i] - 0.5f * (l0[i] + l1[i]))));
+    EXPECT_LT(max_err, 0.01);
+}
+
+} // namespace
