@@ -32,6 +32,10 @@ bool light_frame(vec3 p, vec4 light, out LightFrame f) {
 // against the reference it doubles the error there (README "exact").
 vec3 exact_point(vec2 frag, float depth) { return world_from_depth(frag, depth); }
 
+// How far behind its plane, as a fraction of the light's distance, a triangle must be to face
+// away from a point.
+const float kExactBehind = 1e-5;
+
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
 struct ProjectedEdge {
@@ -45,8 +49,11 @@ struct ProjectedEdge {
 // False when the edge changes no sample's count at p: not a silhouette from p (k = 0), not
 // between p and the light, or its projection misses the light.
 bool exact_project(ExactEdge e, vec3 p, LightFrame f, out ProjectedEdge q) {
-    int k = int(dot(e.plane_fwd.xyz, p) + e.plane_fwd.w < 0.0) -
-            int(dot(e.plane_back.xyz, p) + e.plane_back.w < 0.0);
+    // A triangle faces away from p only beyond a hair behind its plane: p on a surface stays in
+    // front of its own triangle (exact.cpp: kBehindEpsilon).
+    float eps = -kExactBehind * f.dist;
+    int k = int(dot(e.plane_fwd.xyz, p) + e.plane_fwd.w < eps) -
+            int(dot(e.plane_back.xyz, p) + e.plane_back.w < eps);
     if (k == 0) return false;
     vec3 r0 = e.a.xyz - p, r1 = e.b.xyz - p;
     float z0 = dot(r0, f.w), z1 = dot(r1, f.w);

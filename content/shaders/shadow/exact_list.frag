@@ -27,8 +27,9 @@ void main() {
     if (depth <= 0.0) return;
     vec3 p = exact_point(gl_FragCoord.xy, depth);
     // The cheap test first: most hull fragments lie where the edge is no silhouette.
-    if (dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < 0.0 ==
-        dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < 0.0)
+    const float eps = -kExactBehind * distance(u_light.xyz, p);
+    if (dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < eps ==
+        dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < eps)
         return;
     LightFrame f;
     ProjectedEdge q;

@@ -40,6 +40,10 @@ float cross2(glm::vec2 a, glm::vec2 b) {
     return a.x * b.y - a.y * b.x;
 }
 
+// How far behind its plane, as a fraction of the light's distance, a triangle must be to face
+// away from a point (exact_eval.glsl: kExactBehind).
+constexpr float kBehindEpsilon = 1e-5f;
+
 // The frame samples are laid out in: w towards the light's centre, t1 and t2 across it. A fixed
 // reference direction (x, or z where w is close to x) makes it turn smoothly with w.
 struct LightFrame {
@@ -74,7 +78,10 @@ struct ProjectedEdge {
 
 // False when the edge does not change any sample's count at p.
 bool project_edge(const GpuExactEdge& e, glm::vec3 p, const LightFrame& f, ProjectedEdge& out) {
-    const int k = int(plane_at(e.plane_fwd, p) < 0.0f) - int(plane_at(e.plane_back, p) < 0.0f);
+    // A triangle faces away from p only beyond a hair behind its plane: p on a surface (a pixel's
+    // point) stays in front of its own triangle whatever the rounding of its reconstruction.
+    const float eps = -kBehindEpsilon * f.distance;
+    const int k = int(plane_at(e.plane_fwd, p) < eps) - int(plane_at(e.plane_back, p) < eps);
     if (k == 0) return false;
     glm::vec3 r0 = glm::vec3(e.a) - p, r1 = glm::vec3(e.b) - p;
     float z0 = glm::dot(r0, f.w), z1 = glm::dot(r1, f.w);
