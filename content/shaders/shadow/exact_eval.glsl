@@ -46,6 +46,32 @@ struct ProjectedEdge {
     float line_distance;
 };
 
+// One entry of a pixel's list: the edge as projected there, so the resolve need not fetch and
+// project it again.
+struct ExactNode {
+    vec4 x;    // x0, x1
+    uint next; // ~0u ends the list
+    int delta;
+    uint full;
+    uint pad;
+};
+
+ExactNode exact_node(ProjectedEdge q, uint next) {
+    return ExactNode(vec4(q.x0, q.x1), next, q.delta, q.full ? 1u : 0u, 0u);
+}
+
+ProjectedEdge exact_unpack(ExactNode n) {
+    ProjectedEdge q;
+    q.x0 = n.x.xy;
+    q.x1 = n.x.zw;
+    float c = cross2(q.x0, q.x1);
+    q.o = c > 0.0 ? 1.0 : -1.0;
+    q.delta = n.delta;
+    q.full = n.full != 0u;
+    q.line_distance = abs(c) / length(q.x1 - q.x0);
+    return q;
+}
+
 // False when the edge changes no sample's count at p: not a silhouette from p (k = 0), not
 // between p and the light, or its projection misses the light.
 bool exact_project(ExactEdge e, vec3 p, LightFrame f, out ProjectedEdge q) {

@@ -1,6 +1,6 @@
 #version 450 core
 // The exact method's list pass: a hull fragment whose scene point the edge can change a light
-// sample's count at (exact_project) pushes the edge onto the pixel's list, a linked list through
+// sample's count at (exact_project) pushes the edge, as projected there, onto the pixel's list, a linked list through
 // one atomic counter (Yang et al.'s per-pixel lists). Convex hulls give each pixel one fragment
 // per edge: front faces against the scene depth, or back faces without it where the eye may be
 // inside.
@@ -14,7 +14,7 @@ layout(r32ui, binding = 0) uniform coherent uimage2D u_heads; // ~0u: empty
 layout(std430, binding = 8) coherent buffer Nodes {
     uint count;
     uint capacity;
-    uvec2 nodes[]; // edge (local), next
+    ExactNode nodes[];
 };
 uniform vec4 u_light;
 
@@ -36,5 +36,5 @@ void main() {
     if (!light_frame(p, u_light, f) || !exact_project(v_edge, p, f, q)) return;
     uint node = atomicAdd(count, 1u);
     if (node >= capacity) return; // counted: the pass grows the store next frame
-    nodes[node] = uvec2(v_index, imageAtomicExchange(u_heads, px, node));
+    nodes[node] = exact_node(q, imageAtomicExchange(u_heads, px, node));
 }

@@ -23,7 +23,7 @@ layout(r32ui, binding = 0) uniform readonly uimage2D u_heads;
 layout(std430, binding = 8) readonly buffer Nodes {
     uint count;
     uint capacity;
-    uvec2 nodes[];
+    ExactNode nodes[];
 };
 
 uniform vec4 u_light;      // centre, radius
@@ -49,9 +49,7 @@ float segment_fraction(float delta, float theta) {
     return clamp(seg / cap, 0.0, 0.5);
 }
 
-void count_edge(ExactEdge e, vec3 p, LightFrame f) {
-    ProjectedEdge q;
-    if (!exact_project(e, p, f, q)) return;
+void count_projected(ProjectedEdge q) {
     ++crossing;
     only = q;
     // The three half-planes of "behind the edge", each o·L(g) with L linear in g; a full chord
@@ -82,6 +80,11 @@ void count_edge(ExactEdge e, vec3 p, LightFrame f) {
             c3[wi] ^= m;
         }
     }
+}
+
+void count_edge(ExactEdge e, vec3 p, LightFrame f) {
+    ProjectedEdge q;
+    if (exact_project(e, p, f, q)) count_projected(q);
 }
 
 float visibility(int h, LightFrame f) {
@@ -132,8 +135,8 @@ void main() {
             c2[i] = (h & 4) != 0 ? ~0u : 0u;
             c3[i] = (h & 8) != 0 ? ~0u : 0u;
         }
-        for (uint n = head; n != ~0u && n < capacity; n = nodes[n].y)
-            count_edge(edges[u_edge_first + nodes[n].x], p, f);
+        for (uint n = head; n != ~0u && n < capacity; n = nodes[n].next)
+            count_projected(exact_unpack(nodes[n]));
         for (uint i = 0u; i < u_unbounded_count; ++i)
             count_edge(edges[u_edge_first + unbounded[u_unbounded_first + i]], p, f);
         v = visibility(h, f);

@@ -77,6 +77,14 @@ struct ProjectedEdge {
 };
 
 // False when the edge does not change any sample's count at p.
+//
+// Why -k·o. Seen from p, a triangle T traversing the edge a -> b lies on the left of the directed
+// projected line a' -> b' when it faces p (its winding is kept), on the right when not; one
+// traversing b -> a the other way round. The path from the centre's projection to a sample q'
+// that crosses the segment a'b' leaves the side of the centre, so D changes by (occluders on q's
+// side) - (occluders on the centre's side). Only triangles facing away from p occlude (they face
+// the samples behind them), and for those the sums give -k·o with k = β_fwd - β_back and o the
+// side of the centre, sign(cross(a', b')) (in the light's frame at p, (t1, t2, w) right-handed).
 bool project_edge(const GpuExactEdge& e, glm::vec3 p, const LightFrame& f, ProjectedEdge& out) {
     // A triangle faces away from p only beyond a hair behind its plane: p on a surface (a pixel's
     // point) stays in front of its own triangle whatever the rounding of its reconstruction.

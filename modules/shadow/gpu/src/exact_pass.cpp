@@ -28,8 +28,10 @@ void draw_indices(uint32_t first, uint32_t count) {
                    reinterpret_cast<const void*>(size_t(first) * sizeof(uint32_t)));
 }
 
-// The list store's header, as exact_list.frag declares it: count, capacity, then the nodes.
-constexpr size_t kNodesHeader = 2 * sizeof(uint32_t);
+// The list store as exact_eval.glsl lays it out (std430): count and capacity, padded to the
+// nodes' 16-byte alignment, then ExactNode (x0, x1, next, delta, full, pad) each.
+constexpr size_t kNodesHeader = 16;
+constexpr size_t kNodeBytes = 32;
 
 } // namespace
 
@@ -110,7 +112,7 @@ void ExactLiPass::ensure_targets(render::FrameContext& ctx) {
                                                        std::max(options_.nodes_per_pixel, 1u));
     if (!nodes_ || want > node_capacity_) {
         node_capacity_ = want;
-        nodes_ = gpu::Buffer::create(kNodesHeader + size_t(want) * 2 * sizeof(uint32_t));
+        nodes_ = gpu::Buffer::create(kNodesHeader + size_t(want) * kNodeBytes);
     }
 }
 
