@@ -192,7 +192,7 @@ TEST_F(ViewerTest, PickAndDragALight) {
 
 TEST(ViewerMethods, EveryMethodTheParserListsIsOffered) {
     const auto m = debug_ui::shadow_method_choices();
-    for (const char* want : {"wedges", "wedges:falloff", "hard", "hh:64", "pcss", "none"})
+    for (const char* want : {"wedges", "wedges:falloff", "exact", "hard", "hh:64", "pcss", "none"})
         EXPECT_NE(std::find(m.begin(), m.end(), want), m.end()) << want;
     for (const auto& name : m)
         EXPECT_TRUE(shadow::parse_shadow_method(name)) << name;

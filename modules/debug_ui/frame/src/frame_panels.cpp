@@ -6,21 +6,10 @@
 
 namespace penumbra::debug_ui {
 
-std::vector<std::string> shadow_method_choices(int samples) {
-    // The parser's list reads "a, b, c or d".
-    std::string names(shadow::kShadowMethodNames);
-    for (size_t at; (at = names.find(" or ")) != std::string::npos;)
-        names.replace(at, 4, ", ");
+std::vector<std::string> shadow_method_choices() {
     std::vector<std::string> out;
-    size_t begin = 0;
-    while (begin <= names.size()) {
-        size_t end = names.find(", ", begin);
-        std::string name = names.substr(begin, end == std::string::npos ? end : end - begin);
-        if (name.ends_with(":N")) name.replace(name.size() - 1, 1, std::to_string(samples));
-        if (!name.empty() && shadow::parse_shadow_method(name)) out.push_back(name);
-        if (end == std::string::npos) break;
-        begin = end + 2;
-    }
+    for (std::string_view name : shadow::kShadowMethodMenu)
+        if (shadow::parse_shadow_method(name)) out.emplace_back(name);
     return out;
 }
 

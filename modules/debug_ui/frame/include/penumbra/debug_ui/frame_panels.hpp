@@ -12,10 +12,9 @@
 
 namespace penumbra::debug_ui {
 
-// Every method name the parser lists (shadow::kShadowMethodNames), a sample count "name:N" as
-// name:`samples`, each one checked to parse: a method added to the parser shows up here with no
-// other change.
-std::vector<std::string> shadow_method_choices(int samples = 64);
+// The shadow module's method menu (shadow::kShadowMethodMenu: every method, hh and exact at their
+// usual sample counts), each one checked to parse.
+std::vector<std::string> shadow_method_choices();
 
 // Applies the switches to the frame: LI mode and falloff, the radius scale, the method (its
 // pass and build switches), the wedge / silhouette overlay and the LI-buffer view. The light
