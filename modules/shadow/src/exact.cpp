@@ -309,20 +309,54 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
         plane = glm::vec4(m, -glm::dot(m, x));
         return true;
     };
-    return side(a, w.edge_dir, w.left) && side(b, -w.edge_dir, w.right);
+    // No such plane at an end the edge leaves towards the light: nothing bounds that side.
+    if (!side(a, w.edge_dir, w.left)) w.left = kNoCut;
+    if (!side(b, -w.edge_dir, w.right)) w.right = kNoCut;
+    return true;
 }
 
 namespace {
 
-// The influence hull of one edge cut to the receivers' box; false when it stays unbounded.
+// The box [lo, hi] as a hull: 12 triangles counter-clockwise from outside, each its own face.
+void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull) {
+    hull = WedgeHull{};
+    for (uint32_t i = 0; i < 8; ++i)
+        hull.vertices[i] = glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y,
+                                     (i & 4) ? hi.z : lo.z, 1.0f);
+    hull.vertex_count = 8;
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    static constexpr uint8_t kQuads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                             {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+    for (const auto& q : kQuads)
+        for (int half = 0; half < 2; ++half) {
+            uint8_t tri[3] = {q[0], q[1 + half], q[2 + half]};
+            const glm::vec3 a(hull.vertices[tri[0]]), b(hull.vertices[tri[1]]),
+                c(hull.vertices[tri[2]]);
+            if (glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - centre) < 0.0f)
+                std::swap(tri[1], tri[2]);
+            std::copy(tri, tri + 3, hull.triangles[hull.triangle_count]);
+            hull.faces[hull.triangle_count++] = WedgeFace::Far;
+        }
+}
+
+bool has_plane(glm::vec4 plane) { return glm::vec3(plane) != glm::vec3(0.0f); }
+
+// The influence hull of one edge cut to the receivers' box; false when it stays unbounded. Where
+// an end has no side plane, the box itself cut by the planes that exist.
 bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 lo, glm::vec3 hi,
                     Wedge& w, WedgeHull& hull) {
     if (!glm::all(glm::lessThanEqual(lo, hi))) return false;
     if (!exact_influence_wedge(glm::vec3(e.a), glm::vec3(e.b), light, w)) return false;
-    if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, lo, hi)) return false;
+    if (has_plane(w.left) && has_plane(w.right)) {
+        if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, lo, hi)) return false;
+    } else {
+        box_hull(lo, hi, hull);
+        for (const glm::vec4& plane : {w.front, w.back, w.left, w.right})
+            if (has_plane(plane)) clip_wedge_hull(hull, plane);
+    }
     for (uint32_t v = 0; v < hull.vertex_count; ++v)
         if (hull.vertices[v].w == 0.0f) return false;
-    return true;
+    return hull.triangle_count > 0;
 }
 
 } // namespace

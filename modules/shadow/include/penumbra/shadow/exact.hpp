@@ -97,8 +97,9 @@ float exact_visibility_reference(glm::vec3 p, const ShadowLight& light,
 // The region from which edge a -> b can hide part of the light, as a wedge [§4.1's planes]: the
 // two planes through the edge tangent to the sphere, and at each end a plane through the end that
 // leaves the sphere outside and the other end inside (every point y + t(y - q), y on the edge, q
-// on the sphere, t > 0, lies inside all four). False where no such planes exist (the edge's line
-// passes through the light, or the edge points into it): the edge may matter anywhere.
+// on the sphere, t > 0, lies inside all four). False where the edge's line passes through the
+// light (no tangent planes: the edge may matter anywhere); an end the edge leaves towards the
+// light has no side plane and gets kNoCut (every point inside).
 bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, Wedge& wedge);
 
 // Each potential silhouette edge's influence region, for the exact pass's list pass (one caster
