@@ -2,6 +2,7 @@
 
 #include "penumbra/scene/components.hpp"
 #include "penumbra/scene/instantiate.hpp"
+#include "testing/paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,27 @@ std::shared_ptr<assets::Model> make_edge_scene(glm::vec3 light, float radius, fl
     m->nodes.push_back(l);
     m->roots.push_back(2);
     return m;
+}
+
+std::unique_ptr<render::Renderer> fixture_renderer(int w, int h) {
+    render::RendererOptions o;
+    o.width = w, o.height = h;
+    o.shader_dirs = {content_dir() / "shaders"};
+    o.hot_reload = false;
+    auto r = render::Renderer::create(o);
+    EXPECT_TRUE(r) << (r ? "" : r.error().message);
+    return r ? std::move(*r) : nullptr;
+}
+
+std::optional<glm::vec3> pixel_world(const scene::CameraView& view, const std::vector<float>& depth,
+                                     size_t i) {
+    if (depth[i] <= 0.0f) return std::nullopt;
+    const int w = view.width, h = view.height;
+    const int x = int(i % size_t(w)), y = int(i / size_t(w));
+    const glm::vec4 ndc((float(x) + 0.5f) / float(w) * 2 - 1,
+                        (float(h - 1 - y) + 0.5f) / float(h) * 2 - 1, depth[i], 1);
+    const glm::vec4 wp = view.inv_view_proj * ndc;
+    return glm::vec3(wp) / wp.w;
 }
 
 scene::CameraView fixture_view(ecs::Registry& reg, int w, int h) {

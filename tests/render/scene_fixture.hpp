@@ -5,9 +5,12 @@
 
 #include "penumbra/assets/model.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/camera.hpp"
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace penumbra::test {
 
@@ -21,6 +24,15 @@ std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& options = {
 
 // The view of the fixture's camera "main" (near plane 0.1) at w x h.
 scene::CameraView fixture_view(ecs::Registry& reg, int w, int h);
+
+// A w x h renderer on the project's shaders, no hot reload; null (and a test failure) when it
+// cannot be made.
+std::unique_ptr<render::Renderer> fixture_renderer(int w, int h);
+
+// The world position of pixel i (top row first) of a Renderer::read_depth image seen through
+// `view`, or nothing where no surface was drawn.
+std::optional<glm::vec3> pixel_world(const scene::CameraView& view, const std::vector<float>& depth,
+                                     size_t i);
 
 // The analytic-edge scene: ground y = 0 (x, z in [-80, 80]); a flat occluder at y =
 // occluder_height over x in [-60, 0], z in [-60, 4] (straight edges along z at x = 0 and along x

@@ -20,15 +20,7 @@ namespace {
 
 class RendererTest : public test::GlTest {
 protected:
-    std::unique_ptr<render::Renderer> make(int w, int h) {
-        render::RendererOptions o;
-        o.width = w, o.height = h;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        return r ? std::move(*r) : nullptr;
-    }
+    std::unique_ptr<render::Renderer> make(int w, int h) { return test::fixture_renderer(w, h); }
     scene::CameraView camera(ecs::Registry& reg, int w, int h) {
         return test::fixture_view(reg, w, h);
     }

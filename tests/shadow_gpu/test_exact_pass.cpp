@@ -37,14 +37,8 @@ protected:
                               shadow::ExactPassOptions exact = {}) {
         auto rig = std::make_unique<Rig>();
         scene::instantiate(rig->reg, test::make_test_scene(fo));
-        render::RendererOptions o;
-        o.width = w, o.height = h;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        if (!r) return nullptr;
-        rig->renderer = std::move(*r);
+        rig->renderer = test::fixture_renderer(w, h);
+        if (!rig->renderer) return nullptr;
         rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
         rig->frame->li().mode = shadow::LiMode::Both;
         auto m = shadow::parse_shadow_method(method);
@@ -55,15 +49,9 @@ protected:
         return rig;
     }
     void run(Rig& rig) { rig.frame->run(rig.reg, jobs_, rig.view); }
-    // World position of pixel i (top row first) or nothing where no surface was hit.
     static std::optional<glm::vec3> world(const Rig& rig, const std::vector<float>& depth,
                                           size_t i) {
-        if (depth[i] <= 0.0f) return std::nullopt;
-        const int x = int(i % size_t(rig.w)), y = int(i / size_t(rig.w));
-        const glm::vec4 ndc((float(x) + 0.5f) / float(rig.w) * 2 - 1,
-                            (float(rig.h - 1 - y) + 0.5f) / float(rig.h) * 2 - 1, depth[i], 1);
-        const glm::vec4 wp = rig.view.inv_view_proj * ndc;
-        return glm::vec3(wp) / wp.w;
+        return test::pixel_world(rig.view, depth, i);
     }
     JobSystem jobs_{1};
 };

@@ -36,14 +36,8 @@ protected:
     std::unique_ptr<Rig> make(test::FixtureOptions fo, int w, int h) {
         auto rig = std::make_unique<Rig>();
         scene::instantiate(rig->reg, test::make_test_scene(fo));
-        render::RendererOptions o;
-        o.width = w, o.height = h;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        if (!r) return nullptr;
-        rig->renderer = std::move(*r);
+        rig->renderer = test::fixture_renderer(w, h);
+        if (!rig->renderer) return nullptr;
         rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
         // Wedges keep the shadow system updating; each test plugs its own pass in.
         EXPECT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges}));
@@ -57,14 +51,8 @@ protected:
         rig.renderer->set_visibility_pass(pass);
         rig.frame->run(rig.reg, jobs_, rig.view);
     }
-    // World position of pixel i (top row first) or nothing where no surface was hit.
     std::optional<glm::vec3> world(const Rig& rig, const std::vector<float>& depth, size_t i) {
-        if (depth[i] <= 0.0f) return std::nullopt;
-        int x = int(i % size_t(rig.w)), y = int(i / size_t(rig.w));
-        glm::vec4 ndc((x + 0.5f) / rig.w * 2 - 1, (rig.h - 1 - y + 0.5f) / rig.h * 2 - 1, depth[i],
-                      1);
-        glm::vec4 wp = rig.view.inv_view_proj * ndc;
-        return glm::vec3(wp) / wp.w;
+        return test::pixel_world(rig.view, depth, i);
     }
     JobSystem jobs_{1};
 };

@@ -36,14 +36,8 @@ protected:
     std::unique_ptr<Rig> make(test::FixtureOptions fo, int w, int h) {
         auto rig = std::make_unique<Rig>();
         scene::instantiate(rig->reg, test::make_test_scene(fo));
-        render::RendererOptions o;
-        o.width = w, o.height = h;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        if (!r) return nullptr;
-        rig->renderer = std::move(*r);
+        rig->renderer = test::fixture_renderer(w, h);
+        if (!rig->renderer) return nullptr;
         rig->frame = std::make_unique<pipeline::FramePipeline>(*rig->renderer);
         EXPECT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges}));
         rig->pass = rig->renderer->visibility_pass();
