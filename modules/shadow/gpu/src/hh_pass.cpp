@@ -104,11 +104,6 @@ bool HeckbertHerfPass::ensure_resources(render::FrameContext& ctx) {
             accum_fbos_[k].attach_color_layer(0, accum_, int(k));
             accum_fbos_[k].attach_depth(ctx.depth); // the scene depth and its stencil
         }
-        depth_copy_ = gpu::Texture::create_2d(ctx.depth.internal_format(), w, h);
-        depth_copy_.set_filter(GL_NEAREST, GL_NEAREST);
-        glTextureParameteri(depth_copy_.id(), GL_DEPTH_STENCIL_TEXTURE_MODE, GL_DEPTH_COMPONENT);
-        copy_fbo_ = gpu::Framebuffer::create();
-        copy_fbo_.attach_depth(depth_copy_);
         if (auto s = accum_fbos_[0].check(); !s) {
             log::error("shadow", "hh: {}", s.error().message);
             failed_ = true;
@@ -183,7 +178,7 @@ void HeckbertHerfPass::accumulate_light(render::FrameContext& ctx, size_t k,
         ap.use();
         ap.set("u_sample_pos", x);
         ap.set("u_sample_normal", samples.normals[i]);
-        depth_copy_.bind(2);
+        depth_copy_.texture().bind(2);
         empty_vao_.bind();
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_BLEND);
@@ -198,7 +193,7 @@ void HeckbertHerfPass::resolve(render::FrameContext& ctx, std::span<const int> f
     const bool mix = options_.li_mode != LiMode::PerLight;
     const gpu::Program& rp = ctx.shaders.get(resolve_program_);
     rp.use();
-    depth_copy_.bind(2);
+    depth_copy_.texture().bind(2);
     accum_.bind(3);
     samples_.bind_base(GL_SHADER_STORAGE_BUFFER, 4);
     empty_vao_.bind();
@@ -228,10 +223,8 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
     stats_ = {};
     if (!ensure_resources(ctx)) return;
     sync_casters(ctx.scene);
-    const int w = ctx.depth.width(), h = ctx.depth.height();
     // The shaders read the scene depth while the volumes depth-test against it: sample a copy.
-    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, w, h, 0, 0, w, h,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    depth_copy_.update(ctx);
     const size_t n = ctx.lights.size();
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (options_.li_mode != LiMode::PerLight && n > 0)

@@ -49,22 +49,12 @@ bool PcssLiPass::ensure_resources(render::FrameContext& ctx) {
             face_fbos_[size_t(f)].attach_depth_layer(depth_, f);
         }
     }
-    int w = ctx.depth.width(), h = ctx.depth.height();
-    if (!depth_copy_ || depth_copy_.width() != w || depth_copy_.height() != h) {
-        depth_copy_ = gpu::Texture::create_2d(ctx.depth.internal_format(), w, h);
-        depth_copy_.set_filter(GL_NEAREST, GL_NEAREST);
-        glTextureParameteri(depth_copy_.id(), GL_DEPTH_STENCIL_TEXTURE_MODE, GL_DEPTH_COMPONENT);
-        copy_fbo_ = gpu::Framebuffer::create();
-        copy_fbo_.attach_depth(depth_copy_);
-    }
     return true;
 }
 
 void PcssLiPass::execute(render::FrameContext& ctx) {
     if (!ensure_resources(ctx)) return;
-    int w = ctx.depth.width(), h = ctx.depth.height();
-    glBlitNamedFramebuffer(ctx.li_fbos[0].id(), copy_fbo_.id(), 0, 0, w, h, 0, 0, w, h,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    depth_copy_.update(ctx);
     size_t n = ctx.lights.size();
     bool per_light = options_.li_mode != LiMode::Mix;
     bool mix = options_.li_mode != LiMode::PerLight;
@@ -110,7 +100,7 @@ void PcssLiPass::execute(render::FrameContext& ctx) {
         fp.set("u_filter_scale", options_.filter_scale);
         fp.set("u_bias", options_.bias);
         fp.set("u_rotate", options_.rotate);
-        depth_copy_.bind(2);
+        depth_copy_.texture().bind(2);
         distance_.bind(3);
         empty_vao_.bind();
         if (per_light) {

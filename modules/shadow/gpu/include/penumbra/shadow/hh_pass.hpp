@@ -16,6 +16,7 @@
 #include "penumbra/render/render_pass.hpp"
 #include "penumbra/scene/bounds.hpp"
 #include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/depth_copy.hpp"
 #include "penumbra/shadow/li_settings.hpp"
 #include "penumbra/shadow/method.hpp"
 
@@ -71,10 +72,10 @@ private:
     std::unordered_map<ecs::Entity, std::unique_ptr<Caster>> casters_;
     gpu::ProgramHandle volume_program_, accumulate_program_, resolve_program_;
     bool failed_ = false;
-    gpu::Texture accum_, depth_copy_;
+    gpu::Texture accum_;
+    DepthCopy depth_copy_;
     std::array<gpu::Framebuffer, penumbra::limits::kMaxLights>
         accum_fbos_; // layer k of accum_ + the scene depth-stencil
-    gpu::Framebuffer copy_fbo_;
     gpu::Buffer vertices_, samples_;
     gpu::VertexArray vao_, empty_vao_;
     std::vector<glm::vec4> soup_;

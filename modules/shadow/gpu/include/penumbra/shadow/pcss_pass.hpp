@@ -11,6 +11,7 @@
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
+#include "penumbra/shadow/depth_copy.hpp"
 #include "penumbra/shadow/li_settings.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -48,9 +49,9 @@ private:
     gpu::ProgramHandle cube_program_, filter_program_;
     bool failed_ = false;
     int size_ = 0;
-    gpu::Texture distance_, depth_, depth_copy_;
+    gpu::Texture distance_, depth_;
+    DepthCopy depth_copy_;
     std::array<gpu::Framebuffer, 6> face_fbos_;
-    gpu::Framebuffer copy_fbo_;
     gpu::VertexArray empty_vao_;
 };
 
