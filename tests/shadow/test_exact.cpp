@@ -143,6 +143,25 @@ TEST(ExactModel, MatchesRayCastingOnANoisySphere) {
     expect_model_matches_reference(s, 3.0f, 64);
 }
 
+// A hard count one too low (a quad grazing the surface at a terminator) leaves some samples below
+// zero; lifting them gives the answer of the right count wherever some sample sees the light.
+TEST(ExactModel, RecoversFromAHardCountOneTooLow) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({0, 1.5f, 0}, 0.6f, 24, 12)));
+    s.build({{0.3f, 5.0f, 0.2f}, 1.0f});
+    int penumbra = 0;
+    for (glm::vec3 p : probe_points(2.0f, 24, 5))
+        for (bool closed_form : {false, true}) {
+            const int h = s.h(p);
+            const ExactOptions o{.samples = 64, .closed_form = closed_form};
+            const float v = exact_visibility(p, s.run.out.light, s.edges, h, o);
+            if (!(v > 0.0f && v < 1.0f)) continue;
+            ++penumbra;
+            EXPECT_EQ(exact_visibility(p, s.run.out.light, s.edges, h - 1, o), v);
+        }
+    EXPECT_GT(penumbra, 50);
+}
+
 TEST(ExactClosedForm, SegmentFractionMatchesIntegration) {
     // Directions uniform in solid angle over the cone, on a fine stratified grid.
     for (double theta : {0.05, 0.3, 0.7})

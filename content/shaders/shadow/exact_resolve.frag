@@ -87,12 +87,35 @@ void count_edge(ExactEdge e, vec3 p, LightFrame f) {
     if (exact_project(e, p, f, q)) count_projected(q);
 }
 
+bool any_negative() { // bit 3 set: a count of 8..15 reads as -8..-1
+    uint neg = 0u;
+    for (int wi = 0; wi < EXACT_WORDS; ++wi)
+        neg |= c3[wi];
+    return neg != 0u;
+}
+
+void lift_all() { // every counter + 1
+    for (int wi = 0; wi < EXACT_WORDS; ++wi) {
+        uint m = ~0u, t0;
+        t0 = c0[wi] & m; c0[wi] ^= m; m = t0;
+        t0 = c1[wi] & m; c1[wi] ^= m; m = t0;
+        t0 = c2[wi] & m; c2[wi] ^= m; m = t0;
+        c3[wi] ^= m;
+    }
+}
+
+// No count is below zero: where one is, h was (a quad grazing the surface at a terminator), and
+// every sample is lifted until none is (exact.cpp: exact_visibility).
 float visibility(int h, LightFrame f) {
-    if (crossing == 0) return h == 0 ? 1.0 : 0.0;
+    if (crossing == 0) return h <= 0 ? 1.0 : 0.0;
     for (int once = u_closed_form && crossing == 1 && only.full ? 1 : 0; once > 0; --once) {
         float frac = segment_fraction(atan(only.line_distance * f.tan_theta), asin(f.sin_theta));
-        return (h == 0 ? 1.0 - frac : 0.0) + (h + only.delta == 0 ? frac : 0.0);
+        int low = min(h, h + only.delta);
+        int hh = low < 0 ? h - low : h;
+        return (hh == 0 ? 1.0 - frac : 0.0) + (hh + only.delta == 0 ? frac : 0.0);
     }
+    for (int lift = 0; lift < 8 && any_negative(); ++lift)
+        lift_all();
     float lit = 0.0, total = 0.0;
     float tt = f.tan_theta * f.tan_theta;
     // A lane-dependent bound: lanes with nothing to count skip the loop (masked lanes still run

@@ -204,12 +204,19 @@ float exact_visibility(glm::vec3 p, const ShadowLight& light, std::span<const Gp
         for (int k = 0; k < n; ++k)
             if (behind(e, exact_disk_sample(k, n))) counts[k] += e.delta;
     }
-    if (crossing == 0) return h == 0 ? 1.0f : 0.0f;
+    // No depth complexity is below zero: where a count is, h was (the hard count's quads graze
+    // the surface at a terminator and may miss it), and every sample is lifted until none is.
+    if (crossing == 0) return h <= 0 ? 1.0f : 0.0f;
     if (options.closed_form && crossing == 1 && only.full) {
         const double frac =
             exact_segment_fraction(std::atan(only.line_distance * f.tan_theta), f.theta);
-        return float((h == 0 ? 1.0 - frac : 0.0) + (h + only.delta == 0 ? frac : 0.0));
+        const int low = std::min(h, h + only.delta), hh = low < 0 ? h - low : h;
+        return float((hh == 0 ? 1.0 - frac : 0.0) + (hh + only.delta == 0 ? frac : 0.0));
     }
+    const int low = *std::min_element(counts, counts + n);
+    if (low < 0)
+        for (int k = 0; k < n; ++k)
+            counts[k] -= low;
     double lit = 0.0, total = 0.0;
     for (int k = 0; k < n; ++k) {
         const float wk = sample_weight(exact_disk_sample(k, n), f.tan_theta);
@@ -321,8 +328,8 @@ namespace {
 void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull) {
     hull = WedgeHull{};
     for (uint32_t i = 0; i < 8; ++i)
-        hull.vertices[i] = glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y,
-                                     (i & 4) ? hi.z : lo.z, 1.0f);
+        hull.vertices[i] =
+            glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z, 1.0f);
     hull.vertex_count = 8;
     const glm::vec3 centre = 0.5f * (lo + hi);
     static constexpr uint8_t kQuads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
@@ -339,7 +346,9 @@ void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull) {
         }
 }
 
-bool has_plane(glm::vec4 plane) { return glm::vec3(plane) != glm::vec3(0.0f); }
+bool has_plane(glm::vec4 plane) {
+    return glm::vec3(plane) != glm::vec3(0.0f);
+}
 
 // The influence hull of one edge cut to the receivers' box; false when it stays unbounded. Where
 // an end has no side plane, the box itself cut by the planes that exist.
