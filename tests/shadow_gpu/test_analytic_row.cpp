@@ -41,21 +41,17 @@ struct RowResult {
 
 class AnalyticRowTest : public test::GlTest {
 protected:
-    RowResult render_row(glm::vec3 light, float radius, bool falloff, int size) {
+    RowResult render_row(glm::vec3 light, float radius, bool falloff, int size,
+                         shadow::ShadowMethod method = {.kind = shadow::MethodKind::Wedges}) {
         ecs::Registry reg;
         scene::instantiate(
             reg, test::make_edge_scene(light, radius, 100.0f, assets::Material{}, kOccluderHeight));
-        render::RendererOptions o;
-        o.width = o.height = size;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
+        auto r = test::fixture_renderer(size, size);
         if (!r) return {};
-        pipeline::FramePipeline frame(**r);
+        pipeline::FramePipeline frame(*r);
         frame.li().mode = shadow::LiMode::PerLight;
         frame.li().falloff = falloff;
-        EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges}));
+        EXPECT_TRUE(frame.set_method(method));
         // The edge's shadow on the ground, and a camera beside the occluder looking at it (its
         // row of pixels through the image centre runs across the penumbra).
         const glm::dvec3 c(light);
@@ -64,8 +60,8 @@ protected:
         const glm::vec3 eye = target + glm::vec3(0.0f, 2.0f, 8.0f);
         const scene::CameraView view = scene::look_at(eye, target, {0.5f, 0.1f}, size, size);
         frame.run(reg, jobs_, view);
-        const auto li = (*r)->read_li(0);
-        const auto depth = (*r)->read_depth();
+        const auto li = r->read_li(0);
+        const auto depth = r->read_depth();
         RowResult res;
         const int y = size / 2;
         for (int x = 0; x < size; ++x) {
@@ -114,6 +110,22 @@ TEST_F(AnalyticRowTest, RenderedPenumbraFollowsTheCircularSegment) {
             EXPECT_LT(r.max, (falloff ? 0.040 : 0.058) + 0.015 + 1.0 / 255.0);
             EXPECT_LT(r.mean, r.intrinsic_mean + 0.01);
         }
+}
+
+// The exact method on the same rows: one edge fully across the light has its closed form, the
+// cap's segment beyond the plane through the point (the planar circular segment of the truth here
+// differs from it by well under 0.1 % for these lights).
+TEST_F(AnalyticRowTest, ExactFollowsTheCircularSegment) {
+    for (glm::vec3 light : {glm::vec3(1.5f, 10.0f, 0.0f), glm::vec3(2.0f, 11.0f, 0.0f)}) {
+        const RowResult r =
+            render_row(light, 1.0f, false, 256, {.kind = shadow::MethodKind::Exact, .samples = 64});
+        std::printf("[ analytic row ] exact, light (%.1f, %.0f, 0) r 1.0: %3d px  mean %.4f max "
+                    "%.4f\n",
+                    light.x, light.y, r.samples, r.mean, r.max);
+        EXPECT_GT(r.samples, 40);
+        EXPECT_LT(r.mean, 0.005); // the bound for the straight edge
+        EXPECT_LT(r.max, 0.02);
+    }
 }
 
 } // namespace
