@@ -179,8 +179,7 @@ std::shared_ptr<assets::Model> make_edge_scene(glm::vec3 light, float radius, fl
     return m;
 }
 
-std::unique_ptr<render::Renderer> fixture_renderer(int w, int h) {
-    render::RendererOptions o;
+std::unique_ptr<render::Renderer> fixture_renderer(int w, int h, render::RendererOptions o) {
     o.width = w, o.height = h;
     o.shader_dirs = {content_dir() / "shaders"};
     o.hot_reload = false;

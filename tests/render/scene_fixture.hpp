@@ -25,9 +25,10 @@ std::shared_ptr<assets::Model> make_test_scene(const FixtureOptions& options = {
 // The view of the fixture's camera "main" (near plane 0.1) at w x h.
 scene::CameraView fixture_view(ecs::Registry& reg, int w, int h);
 
-// A w x h renderer on the project's shaders, no hot reload; null (and a test failure) when it
-// cannot be made.
-std::unique_ptr<render::Renderer> fixture_renderer(int w, int h);
+// A w x h renderer on the project's shaders, no hot reload, the rest of `options` as given; null
+// (and a test failure) when it cannot be made.
+std::unique_ptr<render::Renderer> fixture_renderer(int w, int h,
+                                                   render::RendererOptions options = {});
 
 // The world position of pixel i (top row first) of a Renderer::read_depth image seen through
 // `view`, or nothing where no surface was drawn.

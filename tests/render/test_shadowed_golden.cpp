@@ -97,14 +97,9 @@ class ShadowedGoldenTest : public test::GlTest {
 protected:
     std::unique_ptr<render::Renderer> make() {
         render::RendererOptions o;
-        o.width = kW, o.height = kH;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
         // A strong ambient term, so LI wrongly applied to it shows in the umbra.
         o.ambient = glm::vec3(0.2f);
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        return r ? std::move(*r) : nullptr;
+        return test::fixture_renderer(kW, kH, o);
     }
 
     Image8 render(float intensity, shadow::MethodKind method, shadow::LiMode mode,

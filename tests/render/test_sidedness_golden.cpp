@@ -101,13 +101,8 @@ class SidednessTest : public test::GlTest {
 protected:
     std::unique_ptr<render::Renderer> make() {
         render::RendererOptions o;
-        o.width = kW, o.height = kH;
-        o.shader_dirs = {test::content_dir() / "shaders"};
-        o.hot_reload = false;
         o.ambient = glm::vec3(0.05f);
-        auto r = render::Renderer::create(o);
-        EXPECT_TRUE(r) << (r ? "" : r.error().message);
-        return r ? std::move(*r) : nullptr;
+        return test::fixture_renderer(kW, kH, o);
     }
     scene::CameraView view() const {
         return scene::look_at({0.0f, 1.4f, 5.0f}, {0.0f, 0.5f, 0.0f}, {0.6f, 0.1f}, kW, kH);
