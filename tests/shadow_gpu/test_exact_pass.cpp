@@ -149,4 +149,28 @@ TEST_F(ExactPassTest, MixIsTheMeanOfTheLights) {
     EXPECT_LT(max_err, 0.01);
 }
 
+// A list store too small for the frame loses edges that frame, says so, and is big enough the
+// next: the second frame is the image of a store that never overflowed.
+TEST_F(ExactPassTest, AnOverflowingListStoreGrows) {
+    auto small = make({0.4f, 2, true}, 128, 96, "exact", {.initial_nodes = 64});
+    auto normal = make({0.4f, 2, true}, 128, 96, "exact");
+    ASSERT_TRUE(small && normal);
+    run(*small);
+    run(*normal);
+    const auto first = small->renderer->read_li(0);
+    run(*small);
+    for (int k = 0; k < 2; ++k) {
+        const auto a = small->renderer->read_li(k), b = normal->renderer->read_li(k);
+        size_t differ = 0;
+        for (size_t i = 0; i < a.size(); ++i)
+            differ += std::abs(a[i] - b[i]) > 0.5f;
+        EXPECT_EQ(differ, 0u) << "light " << k;
+    }
+    size_t lost = 0;
+    const auto b0 = normal->renderer->read_li(0);
+    for (size_t i = 0; i < first.size(); ++i)
+        lost += std::abs(first[i] - b0[i]) > 0.5f;
+    EXPECT_GT(lost, 0u) << "64 nodes should not have been enough";
+}
+
 } // namespace

@@ -12,8 +12,9 @@ layout(early_fragment_tests) in;
 layout(binding = 2) uniform sampler2D u_scene_depth;
 layout(r32ui, binding = 0) uniform coherent uimage2D u_heads; // ~0u: empty
 layout(std430, binding = 8) coherent buffer Nodes {
-    uint count;
+    uint count;    // this light's nodes
     uint capacity;
+    uint peak;     // the most any light of the frame needed (read back by the pass)
     ExactNode nodes[];
 };
 uniform vec4 u_light;
@@ -35,6 +36,7 @@ void main() {
     ProjectedEdge q;
     if (!light_frame(p, u_light, f) || !exact_project(v_edge, p, f, q)) return;
     uint node = atomicAdd(count, 1u);
-    if (node >= capacity) return; // counted: the pass grows the store next frame
+    atomicMax(peak, node + 1u);
+    if (node >= capacity) return; // counted in peak: the pass grows the store next frame
     nodes[node] = exact_node(q, imageAtomicExchange(u_heads, px, node));
 }

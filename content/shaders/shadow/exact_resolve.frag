@@ -21,8 +21,9 @@ layout(std430, binding = 6) readonly buffer Unbounded { uint unbounded[]; };
 layout(std430, binding = 7) readonly buffer Pattern { vec2 pattern[]; }; // unit-disk samples
 layout(r32ui, binding = 0) uniform readonly uimage2D u_heads;
 layout(std430, binding = 8) readonly buffer Nodes {
-    uint count;
+    uint count;    // this light's nodes
     uint capacity;
+    uint peak;     // the most any light of the frame needed (read back by the pass)
     ExactNode nodes[];
 };
 

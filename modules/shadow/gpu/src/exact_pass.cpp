@@ -28,7 +28,7 @@ void draw_indices(uint32_t first, uint32_t count) {
                    reinterpret_cast<const void*>(size_t(first) * sizeof(uint32_t)));
 }
 
-// The list store as exact_eval.glsl lays it out (std430): count and capacity, padded to the
+// The list store as the shaders lay it out (std430): count, capacity and peak, padded to the
 // nodes' 16-byte alignment, then ExactNode (x0, x1, next, delta, full, pad) each.
 constexpr size_t kNodesHeader = 16;
 constexpr size_t kNodeBytes = 32;
@@ -108,11 +108,13 @@ void ExactLiPass::ensure_targets(render::FrameContext& ctx) {
         heads_ = gpu::Texture::create_2d(GL_R32UI, w, h);
     }
     // check_list_overflow grows the store after a frame that overflowed it.
-    const uint32_t want = std::max(node_capacity_, uint32_t(w) * uint32_t(h) *
-                                                       std::max(options_.nodes_per_pixel, 1u));
-    if (!nodes_ || want > node_capacity_) {
-        node_capacity_ = want;
+    const uint32_t initial =
+        options_.initial_nodes ? options_.initial_nodes : uint32_t(w) * uint32_t(h) * 8u;
+    const uint32_t want = std::max(node_capacity_, initial);
+    if (!nodes_ || want > allocated_nodes_) {
+        node_capacity_ = allocated_nodes_ = want;
         nodes_ = gpu::Buffer::create(kNodesHeader + size_t(want) * kNodeBytes);
+        nodes_.clear_zero();
     }
 }
 
@@ -254,16 +256,18 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
 // The lists' node count of the light just drawn: past the store's capacity, the lists lost
 // edges this frame (said once) and the store grows for the next.
 void ExactLiPass::check_list_overflow() {
-    uint32_t count = 0;
-    nodes_.read(0, std::as_writable_bytes(std::span<uint32_t>(&count, 1)));
-    stats_.list_nodes = std::max(stats_.list_nodes, count);
-    if (count > node_capacity_) {
+    if (!nodes_) return;
+    uint32_t peak = 0;
+    nodes_.read(8, std::as_writable_bytes(std::span<uint32_t>(&peak, 1)));
+    stats_.list_nodes = peak;
+    const uint32_t zero = 0;
+    nodes_.update(8, std::span<const uint32_t>(&zero, 1));
+    if (peak > node_capacity_) {
         log::warn("shadow",
-                  "exact: {} list entries for a store of {}; growing it (this frame "
-                  "lost edges)",
-                  count, node_capacity_);
-        node_capacity_ = count + count / 4;
-        nodes_ = {};
+                  "exact: {} list entries for a store of {}: the last frame lost edges; "
+                  "growing the store",
+                  peak, node_capacity_);
+        node_capacity_ = peak + peak / 4; // ensure_targets makes the bigger store
     }
 }
 
@@ -280,6 +284,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     upload();
     stats_.upload_ms = up.elapsed_ms();
     depth_copy_.update(ctx);
+    check_list_overflow(); // the last frame's peak: long finished, so no stall to speak of
     ensure_targets(ctx);
     glDisable(GL_FRAMEBUFFER_SRGB);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -314,7 +319,6 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         }
         resolve(ctx, r, *target, per_light ? 255.0f : mix_scale,
                 per_light && mix ? mix_scale : 0.0f);
-        check_list_overflow();
         ctx.timer.end();
     }
     glEnable(GL_DEPTH_TEST);

@@ -25,15 +25,15 @@ namespace penumbra::shadow {
 
 // The samples and the closed form are LiSettings' (the point query reads them too).
 struct ExactPassOptions {
-    // List nodes per pixel to begin with (the store grows after a frame that overflows it).
-    uint32_t nodes_per_pixel = 8;
+    // List nodes to begin with; 0: 8 per pixel. The store grows after a frame that overflows it.
+    uint32_t initial_nodes = 0;
 };
 
 // Per frame: the pass's CPU time and how much its lists hold.
 struct ExactPassStats {
     double upload_ms = 0.0;  // edges, quads, hulls
     size_t edges = 0;        // potential silhouette edges, every light
-    uint32_t list_nodes = 0; // the largest light's (pixel, edge) pairs
+    uint32_t list_nodes = 0; // the largest light's (pixel, edge) pairs in the previous frame
 };
 
 class ExactLiPass : public render::VisibilityPass {
@@ -54,7 +54,7 @@ private:
     void resolve(render::FrameContext& ctx, const LightShadowRange& r, gpu::Framebuffer& target,
                  float scale, float mix_scale);
     void ensure_targets(render::FrameContext& ctx);
-    void check_list_overflow();
+    void check_list_overflow(); // the last frame's peak list size; grows the store after overflow
 
     const FrameShadows& frame_;
     const LiSettings& li_;
@@ -65,7 +65,7 @@ private:
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_, tile_items_,
         pattern_, nodes_;
-    uint32_t node_capacity_ = 0;
+    uint32_t node_capacity_ = 0, allocated_nodes_ = 0;
     int pattern_samples_ = 0;
     gpu::VertexArray quad_vao_, hull_vao_, rect_vao_, empty_vao_;
     gpu::Buffer rects_;
