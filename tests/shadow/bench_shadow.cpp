@@ -200,6 +200,28 @@ void BM_Light_Total_Reference(benchmark::State& s) {
 void BM_Light_Total_Clipped(benchmark::State& s) {
     light_total(s, Silhouettes::Fast, Hulls::Clipped);
 }
+// The exact method's CPU half on top of the clipped light: potential silhouette edges and their
+// influence hulls (cut to the box and to the dihedral pieces), through build_shadow_frame.
+void BM_Light_Total_Exact(benchmark::State& state) {
+    const Fixture& f = fixture(int(state.range(0)));
+    BuildSettings opt;
+    opt.build_exact = true;
+    receivers_box(opt);
+    JobSystem inline_jobs(0);
+    ShadowFrame frame;
+    ShadowCaster caster{&f.adjacency, {}, f.lo, f.hi};
+    size_t i = 0;
+    for (auto _ : state) {
+        caster.positions = f.frame(i++);
+        build_shadow_frame(inline_jobs, {&caster, 1}, {&f.light, 1}, {glm::vec3(0, 0, 8), 0.1f},
+                           opt, frame);
+        benchmark::DoNotOptimize(frame.merged.exact_indices.data());
+    }
+    state.counters["exact_edges"] = double(frame.merged.exact_edges.size());
+    state.counters["hull_triangles"] = double(frame.merged.exact_indices.size() / 3);
+    state.counters["unbounded"] = double(frame.merged.exact_unbounded.size());
+}
+BENCHMARK(BM_Light_Total_Exact)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Light_Total_Fast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Light_Total_Reference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Light_Total_Clipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
