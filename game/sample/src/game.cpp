@@ -16,20 +16,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 
 namespace penumbra::game {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::atomic<bool> g_quit{false};
-extern "C" void on_signal(int) {
-    g_quit = true;
-}
 
 // Speeds (m/s) at which the humanoid's clips look right at playback rate 1 (the clips are in
 // place: the game moves the character).
@@ -68,8 +61,6 @@ int Game::run(const Options& options) {
 }
 
 int Game::setup() {
-    std::signal(SIGTERM, on_signal);
-    std::signal(SIGINT, on_signal);
     if (!opt_.replay.empty()) {
         auto r = load_replay(opt_.replay);
         if (!r) return fail(r.error());
@@ -77,6 +68,7 @@ int Game::setup() {
         opt_.dt = replay_->dt;
     }
     app::AppDesc desc;
+    desc.quit_on_signals = true;
     desc.context.headless = opt_.headless;
     desc.context.width = opt_.width;
     desc.context.height = opt_.height;
@@ -359,7 +351,6 @@ int Game::loop() {
     int limit = opt_.frames > 0 ? opt_.frames : (opt_.headless && !replay_ ? 600 : 0);
     Stopwatch frame_clock;
     for (int f = 0; limit == 0 || f < limit; ++f) {
-        if (g_quit) app_->request_quit();
         // A rebuilt logic module goes live here, between frames; the state stays as it is.
         if (std::string msg = logic_loader_.update(state_); !msg.empty()) {
             status_line_ = std::move(msg);

@@ -13,19 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <vector>
 
 namespace penumbra::viewer {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::atomic<bool> g_quit{false};
-extern "C" void on_signal(int) {
-    g_quit = true;
-}
 
 // Files dropped on the window since the last frame (GLFW calls back from poll_events).
 std::vector<std::string> g_dropped;
@@ -56,9 +49,8 @@ Viewer::~Viewer() {
 }
 
 Status Viewer::setup() {
-    std::signal(SIGTERM, on_signal);
-    std::signal(SIGINT, on_signal);
     app::AppDesc desc;
+    desc.quit_on_signals = true;
     desc.context.headless = opt_.headless;
     desc.context.width = opt_.width;
     desc.context.height = opt_.height;
@@ -214,7 +206,6 @@ bool Viewer::frame() {
 int Viewer::run() {
     const int limit = opt_.frames > 0 ? opt_.frames : (opt_.headless ? 3 : 0);
     for (int f = 0; limit == 0 || f < limit; ++f) {
-        if (g_quit) app_->request_quit();
         if (!frame()) break;
     }
     glFinish();

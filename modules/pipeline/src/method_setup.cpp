@@ -34,6 +34,8 @@ MethodSetup::~MethodSetup() {
 double MethodSetup::upload_ms() const {
     if (method_.kind == shadow::MethodKind::Wedges)
         return static_cast<const shadow::WedgeLiPass*>(pass_.get())->upload_ms();
+    if (method_.kind == shadow::MethodKind::Exact)
+        return static_cast<const shadow::ExactLiPass*>(pass_.get())->stats().upload_ms;
     return 0.0;
 }
 

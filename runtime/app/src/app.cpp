@@ -5,14 +5,29 @@
 #include "penumbra/gpu/debug.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 
 namespace penumbra::app {
+
+namespace {
+
+std::atomic<bool> g_signalled{false};
+extern "C" void on_quit_signal(int) {
+    g_signalled = true;
+}
+
+} // namespace
 
 App::~App() = default;
 
 Result<std::unique_ptr<App>> App::create(const AppDesc& desc) {
     std::unique_ptr<App> app(new App());
     app->desc_ = desc;
+    if (desc.quit_on_signals) {
+        std::signal(SIGTERM, on_quit_signal);
+        std::signal(SIGINT, on_quit_signal);
+    }
     auto ctx = platform::Context::create(desc.context);
     if (!ctx) return ctx.error();
     app->context_ = std::move(*ctx);
@@ -29,6 +44,7 @@ Result<std::unique_ptr<App>> App::create(const AppDesc& desc) {
 bool App::frame(const std::function<void(const FrameInfo&)>& render) {
     arena_.reset();
     context_->poll_events();
+    if (desc_.quit_on_signals && g_signalled) quit_ = true;
     if (context_->should_close() || quit_) return false;
 
     double now = now_ms() / 1000.0;

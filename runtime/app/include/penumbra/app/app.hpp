@@ -24,6 +24,9 @@ struct AppDesc {
     int max_steps_per_frame = 4;
     bool fixed_frame_time = false; // each frame = one step (deterministic headless runs)
     int workers = -1;              // job-system threads (-1: cores - 1)
+    // SIGINT and SIGTERM end the loop like closing the window (the program's own shutdown runs:
+    // screenshots, reports). Process-wide, so only a program's own App asks for it.
+    bool quit_on_signals = false;
 };
 
 // What the frame callback gets.
@@ -49,7 +52,8 @@ public:
     FrameArena& arena() { return arena_; }
     const AppDesc& desc() const { return desc_; }
 
-    // One frame; returns false once the window asked to close (or request_quit()).
+    // One frame; returns false once the window asked to close (or request_quit(), or a signal
+    // with quit_on_signals).
     bool frame(const std::function<void(const FrameInfo&)>& render);
     void request_quit() { quit_ = true; }
     const FrameInfo& last_frame() const { return info_; }
