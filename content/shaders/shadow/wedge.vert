@@ -1,19 +1,28 @@
 #version 450 core
 // Wedge hull triangles: homogeneous world positions (w = 0 at infinity: the infinite far plane
-// keeps them). The vertex fetches its wedge and hands it to the fragment shader as flat inputs:
-// constant per triangle, set up once per triangle instead of 12 buffer loads per fragment (on
-// llvmpipe a third of the LI pass).
+// keeps them). The vertex fetches its wedge, moves its planes to window space
+// (wedge_window.glsl) and hands them to the fragment shader as flat inputs: set up once per
+// triangle instead of buffer loads, uniform loads and a world-position reconstruction per
+// fragment (on llvmpipe each of those costs more than the wedge itself).
 #include "../frame.glsl"
-#include "wedge_eval.glsl"
+#include "wedge_window.glsl"
 
 layout(std430, binding = 1) readonly buffer Wedges { GpuWedge wedges[]; };
 
 layout(location = 0) in vec4 a_position;
 layout(location = 1) in uint a_wedge;
 
-flat out GpuWedge v_wedge;
+uniform float u_scale;     // 255 or 255/n
+uniform float u_mix_scale; // 255/n into the second target (LiMode::Both; else unattached)
+
+flat out WindowWedge v_wedge;
 
 void main() {
-    v_wedge = wedges[a_wedge];
+    // Window (gl_FragCoord.xy, depth, 1) -> homogeneous world.
+    const mat4 ndc_from_window = mat4(vec4(2.0 * u_viewport.z, 0.0, 0.0, 0.0),
+                                      vec4(0.0, 2.0 * u_viewport.w, 0.0, 0.0),
+                                      vec4(0.0, 0.0, 1.0, 0.0), vec4(-1.0, -1.0, 0.0, 1.0));
+    v_wedge = window_wedge(wedges[a_wedge], u_camera_pos.xyz, u_inv_view_proj * ndc_from_window,
+                           u_scale, u_mix_scale);
     gl_Position = u_view_proj * a_position;
 }

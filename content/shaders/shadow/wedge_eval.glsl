@@ -26,18 +26,17 @@ float plane_distance(vec4 plane, vec3 p) { return dot(plane.xyz, p) + plane.w; }
 float falloff(float s) { return s * s * (3.0 - 2.0 * s); }
 
 // Eq. 2-3 over the least common denominator: one division per evaluation [§5]; every t is a
-// plane distance times a reciprocal precomputed per wedge.
-float wedge_s(GpuWedge w, vec3 p) {
-    float f = max(-plane_distance(w.front, p), 0.0);
-    float b = max(-plane_distance(w.back, p), 0.0);
-    float l = max(-plane_distance(w.left, p), 0.0);
-    float r = max(-plane_distance(w.right, p), 0.0);
-    float t_lf = f * w.recip.x;
-    float t_lb = b * w.recip.y;
-    float t_rf = f * w.recip.z;
-    float t_rb = b * w.recip.w;
-    float t_l = l * w.left_dir.w;
-    float t_r = r * w.right_dir.w;
+// plane distance (f, b, l, r: front, back, left, right, each clamped at 0 inside) times a
+// reciprocal precomputed per wedge (recip as GpuWedge's, side = left_dir.w, right_dir.w). The
+// result is homogeneous of degree 0 in the distances: scaled by a common positive factor (the
+// window-space planes of wedge_window.glsl) it does not change.
+float wedge_s_from(float f, float b, float l, float r, vec4 recip, vec2 side) {
+    float t_lf = f * recip.x;
+    float t_lb = b * recip.y;
+    float t_rf = f * recip.z;
+    float t_rb = b * recip.w;
+    float t_l = l * side.x;
+    float t_r = r * side.y;
     float den_l = t_lf + t_lb;
     float den_r = t_rf + t_rb;
     float den_side = t_l + t_r;
@@ -46,6 +45,12 @@ float wedge_s(GpuWedge w, vec3 p) {
     if (den > 0.0) return clamp(num / den, 0.0, 1.0);
     if (den_l > 0.0 && den_r > 0.0) return clamp(0.5 * (t_lb / den_l + t_rb / den_r), 0.0, 1.0);
     return 0.5;
+}
+
+float wedge_s(GpuWedge w, vec3 p) {
+    return wedge_s_from(max(-plane_distance(w.front, p), 0.0), max(-plane_distance(w.back, p), 0.0),
+                        max(-plane_distance(w.left, p), 0.0), max(-plane_distance(w.right, p), 0.0),
+                        w.recip, vec2(w.left_dir.w, w.right_dir.w));
 }
 
 bool wedge_contains(GpuWedge w, vec3 p) {

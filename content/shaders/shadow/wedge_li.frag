@@ -3,38 +3,38 @@
 // additive blending, k = 255 for one light or 255/n in the paper's mix mode [§7]. c is the
 // wedge's hard-shadow quad crossing plus its correction s - h at the scene point, which sums to
 // the paper's s_i - s_f over neighbouring wedges without their sliver leaks (li_eval.hpp).
-// The scene point P comes from the depth pre-pass; E is the camera. In LiMode::Both the same
-// fragment also adds into a second target, the 255/n mix layer, so a frame that needs the
-// per-light layers and the mix rasterizes each wedge once.
-#include "../frame.glsl"
-#include "wedge_eval.glsl"
+// The scene point comes from the depth pre-pass, in window space (wedge_window.glsl); E is the
+// camera. In LiMode::Both the same fragment also adds into a second target, the 255/n mix
+// layer, so a frame that needs the per-light layers and the mix rasterizes each wedge once.
+// The switches are compiled in (WEDGE_FALLOFF, WEDGE_ROUND, WEDGE_CORRECTION_ONLY): on
+// llvmpipe every uniform a fragment reads costs about as much as a plane test.
+#include "wedge_window.glsl"
 
 // Hull faces behind the scene never run the shader (the pass writes no depth).
 layout(early_fragment_tests) in;
 
 layout(binding = 2) uniform sampler2D u_scene_depth; // a copy of the pre-pass depth
 
-uniform float u_scale;      // 255 or 255/n
-uniform float u_mix_scale;  // 255/n into the second target (LiMode::Both; else unattached)
-uniform bool u_falloff;
-uniform bool u_round;       // the paper's integer LI buffer (round before adding)
-uniform bool u_correction_only; // the quads' pass counts the hard part (split_hard)
-
-flat in GpuWedge v_wedge;
+flat in WindowWedge v_wedge;
 layout(location = 0) out float o_li;
 layout(location = 1) out float o_mix;
 
 void main() {
     float depth = texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r;
     if (depth <= 0.0) discard; // nothing drawn here (reversed-Z clear): no receiver
-    vec3 p = world_from_depth(gl_FragCoord.xy, depth);
-    float c;
-    if (u_correction_only) {
-        if (!wedge_corrects(v_wedge, p)) discard; // outside the wedge: nothing to add
-        c = wedge_correction(v_wedge, p, u_falloff);
-    } else {
-        c = pixel_contribution(v_wedge, u_camera_pos.xyz, p, u_falloff);
-    }
-    o_li = u_round ? round(u_scale * c) : u_scale * c;
-    o_mix = u_round ? round(u_mix_scale * c) : u_mix_scale * c;
+    vec3 x = vec3(gl_FragCoord.xy, depth);
+#if WEDGE_CORRECTION_ONLY
+    // The quads' pass counts the hard part (WedgePassOptions::split_hard).
+    if (!window_corrects(v_wedge, x)) discard; // outside the wedge: nothing to add
+    float c = window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
+#else
+    float c = window_quad_crossing(v_wedge, x) + window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
+#endif
+#if WEDGE_ROUND
+    o_li = round(v_wedge.scale.x * c); // the paper's integer LI buffer
+    o_mix = round(v_wedge.scale.y * c);
+#else
+    o_li = v_wedge.scale.x * c;
+    o_mix = v_wedge.scale.y * c;
+#endif
 }

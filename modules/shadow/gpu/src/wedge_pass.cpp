@@ -13,14 +13,25 @@ render::VisibilityMode WedgeLiPass::mode() const {
 }
 
 Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
-    if (program_.valid()) return {};
-    auto p = shaders.load("wedge_li", {"shadow/wedge.vert", "shadow/wedge_li.frag"});
-    if (!p) return p.error();
+    // The fragment shader's switches are compiled in (wedge_li.frag): one program per set.
+    const bool split = options_.split_hard;
+    const int variant = int(li_.falloff) | int(li_.round) << 1 | int(split) << 2;
+    if (!programs_[variant].valid()) {
+        auto p = shaders.load(fmt::format("wedge_li_{}", variant),
+                              {"shadow/wedge.vert", "shadow/wedge_li.frag"},
+                              {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
+                               fmt::format("WEDGE_ROUND {}", int(li_.round)),
+                               fmt::format("WEDGE_CORRECTION_ONLY {}", int(split))});
+        if (!p) return p.error();
+        programs_[variant] = *p;
+    }
+    program_ = programs_[variant];
+    if (quad_program_.valid()) return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
     if (!q) return q.error();
     auto g = shaders.load("shadow_volume", {"shadow/volume.vert", "shadow/volume.frag"});
     if (!g) return g.error();
-    program_ = *p, quad_program_ = *q, gate_program_ = *g;
+    quad_program_ = *q, gate_program_ = *g;
     return {};
 }
 
@@ -69,7 +80,6 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
     prog.use();
     prog.set("u_scale", scale);
     prog.set("u_mix_scale", mix_scale);
-    prog.set("u_correction_only", split);
     if (r.far_count) {
         // Front faces against the pre-pass depth.
         glEnable(GL_CULL_FACE);
@@ -176,10 +186,6 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
     }
     upload();
     depth_copy_.update(ctx);
-    const gpu::Program& prog = ctx.shaders.get(program_);
-    prog.use();
-    prog.set("u_falloff", li_.falloff);
-    prog.set("u_round", li_.round);
     if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     depth_copy_.texture().bind(2);
     vao_.bind();

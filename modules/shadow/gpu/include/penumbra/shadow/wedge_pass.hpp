@@ -17,6 +17,8 @@
 #include "penumbra/shadow/frame.hpp"
 #include "penumbra/shadow/li_settings.hpp"
 
+#include <array>
+
 namespace penumbra::shadow {
 
 // Fill switches of the LI pass (README "Fill"). Neither changes what a pixel adds up to beyond
@@ -50,7 +52,8 @@ private:
 
     const FrameShadows& frame_;
     const LiSettings& li_;
-    gpu::ProgramHandle program_, quad_program_, gate_program_;
+    gpu::ProgramHandle program_, quad_program_, gate_program_; // program_: this frame's variant
+    std::array<gpu::ProgramHandle, 8> programs_; // falloff | round << 1 | split_hard << 2
     WedgePassOptions options_;
     bool program_failed_ = false;
     gpu::Buffer wedges_, vertices_, indices_, quads_;
