@@ -24,3 +24,17 @@ vec3 world_from_depth(vec2 frag, float depth) {
     vec4 w = u_inv_view_proj * ndc;
     return w.xyz / w.w;
 }
+
+// Window (gl_FragCoord.xy, depth, 1) -> homogeneous world: world_from_depth as one matrix, for
+// a vertex shader to hand to its fragments (on llvmpipe a fragment's uniform loads cost more
+// than its flat inputs).
+mat4 window_to_world() {
+    return u_inv_view_proj * mat4(vec4(2.0 * u_viewport.z, 0.0, 0.0, 0.0),
+                                  vec4(0.0, 2.0 * u_viewport.w, 0.0, 0.0),
+                                  vec4(0.0, 0.0, 1.0, 0.0), vec4(-1.0, -1.0, 0.0, 1.0));
+}
+
+vec3 world_from_window(mat4 window_to_world, vec2 frag, float depth) {
+    vec4 w = window_to_world * vec4(frag, depth, 1.0);
+    return w.xyz / w.w;
+}

@@ -107,3 +107,25 @@ TEST(FlythroughCli, QuickTriangleSweepWritesItsReport) {
     std::string html = *file::read_text(out / "report.html");
     EXPECT_NE(html.find("Sweep: triangles"), std::string::npos);
 }
+
+TEST(FlythroughCli, FillSweepRunsEachSwitch) {
+    fs::path scene = generated("fig16_two_lights.gltf");
+    if (!fs::exists(scene)) GTEST_SKIP() << scene << " not generated";
+    fs::path out = test::scratch_dir();
+    Output o = run(fmt::format("--sweep fill --methods wedges,hh:16 --frames 2 --ref-frames 1 "
+                               "--warmup 0 --size 48 32 --scene {} --camera main --out {} --quiet",
+                               scene.string(), out.string()));
+    ASSERT_EQ(o.code, 0) << o.text;
+    auto summary = nlohmann::json::parse(*file::read_text(out / "summary.json"));
+    EXPECT_EQ(summary["sweep"]["param"], "fill");
+    ASSERT_EQ(summary["runs"].size(), 6u) << o.text; // off, split, gate x 2 methods
+    std::vector<std::string> labels;
+    for (const auto& r : summary["runs"])
+        labels.push_back(r["label"].get<std::string>());
+    EXPECT_EQ(labels[0], "fill=off");
+    EXPECT_EQ(labels[2], "fill=split");
+    EXPECT_EQ(labels[4], "fill=gate");
+    std::string html = *file::read_text(out / "report.html");
+    EXPECT_NE(html.find("Sweep: fill"), std::string::npos);
+    EXPECT_NE(run("--sweep fill --values 3 --quiet").code, 0);
+}

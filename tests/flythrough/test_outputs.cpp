@@ -94,6 +94,16 @@ TEST(FlythroughOutputs, ReportIsSelfContained) {
     EXPECT_NE(html.find("glFinish-wall"), std::string::npos);
 }
 
+TEST(FlythroughOutputs, FrameTimePlotTakesALogAxisWhenAReferenceDwarfsTheRest) {
+    penumbra::flythrough::SystemInfo info;
+    std::vector<RunResult> near = {fake_run("wedges", 5, 10), fake_run("hard", 5, 8)};
+    std::string html = report_html(near, summary_json(near, info, std::nullopt), std::nullopt, "");
+    EXPECT_EQ(html.find("frame ms (log)"), std::string::npos);
+    std::vector<RunResult> far = {fake_run("wedges", 5, 10), fake_run("hh:128", 5, 900)};
+    html = report_html(far, summary_json(far, info, std::nullopt), std::nullopt, "");
+    EXPECT_NE(html.find("frame ms (log)"), std::string::npos);
+}
+
 TEST(FlythroughOutputs, Base64MatchesRfc4648Vectors) {
     auto b = [](const std::string& s) { return base64(std::vector<uint8_t>(s.begin(), s.end())); };
     EXPECT_EQ(b(""), "");

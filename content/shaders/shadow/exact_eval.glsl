@@ -30,7 +30,10 @@ bool light_frame(vec3 p, vec4 light, out LightFrame f) {
 // The scene point a pixel shows. Not lifted off its surface: a lift towards the eye moves the
 // point out of the hard volume where its quads graze the surface (a terminator), and measured
 // against the reference it doubles the error there (README "exact").
-vec3 exact_point(vec2 frag, float depth) { return world_from_depth(frag, depth); }
+// `window_to_world` is frame.glsl's (the list pass gets it as a flat input).
+vec3 exact_point(mat4 window_to_world, vec2 frag, float depth) {
+    return world_from_window(window_to_world, frag, depth);
+}
 
 // How far behind its plane, as a fraction of the light's distance, a triangle must be to face
 // away from a point.

@@ -17,24 +17,24 @@ layout(std430, binding = 8) coherent buffer Nodes {
     uint peak;     // the most any light of the frame needed (read back by the pass)
     ExactNode nodes[];
 };
-uniform vec4 u_light;
-
 flat in ExactEdge v_edge;
 flat in uint v_index;
+flat in vec4 v_light; // centre, radius
+flat in mat4 v_window_to_world;
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(u_scene_depth, px, 0).r;
     if (depth <= 0.0) return;
-    vec3 p = exact_point(gl_FragCoord.xy, depth);
+    vec3 p = exact_point(v_window_to_world, gl_FragCoord.xy, depth);
     // The cheap test first: most hull fragments lie where the edge is no silhouette.
-    const float eps = -kExactBehind * distance(u_light.xyz, p);
+    const float eps = -kExactBehind * distance(v_light.xyz, p);
     if (dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < eps ==
         dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < eps)
         return;
     LightFrame f;
     ProjectedEdge q;
-    if (!light_frame(p, u_light, f) || !exact_project(v_edge, p, f, q)) return;
+    if (!light_frame(p, v_light, f) || !exact_project(v_edge, p, f, q)) return;
     uint node = atomicAdd(count, 1u);
     atomicMax(peak, node + 1u);
     if (node >= capacity) return; // counted in peak: the pass grows the store next frame

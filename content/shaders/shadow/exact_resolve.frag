@@ -148,7 +148,7 @@ void main() {
     uint head = imageLoad(u_heads, px).r;
     bool any = head != ~0u || u_unbounded_count > 0u;
     LightFrame f;
-    vec3 p = exact_point(gl_FragCoord.xy, depth);
+    vec3 p = exact_point(window_to_world(), gl_FragCoord.xy, depth);
     // A loop rather than an if: llvmpipe runs a divergent branch's body with the lanes masked
     // off, but leaves a loop that no lane enters at once (README "exact": measured).
     for (int once = any ? 1 : 0; once > 0; --once) {

@@ -18,11 +18,7 @@ uniform float u_mix_scale; // 255/n into the second target (LiMode::Both; else u
 flat out WindowWedge v_wedge;
 
 void main() {
-    // Window (gl_FragCoord.xy, depth, 1) -> homogeneous world.
-    const mat4 ndc_from_window = mat4(vec4(2.0 * u_viewport.z, 0.0, 0.0, 0.0),
-                                      vec4(0.0, 2.0 * u_viewport.w, 0.0, 0.0),
-                                      vec4(0.0, 0.0, 1.0, 0.0), vec4(-1.0, -1.0, 0.0, 1.0));
-    v_wedge = window_wedge(wedges[a_wedge], u_camera_pos.xyz, u_inv_view_proj * ndc_from_window,
-                           u_scale, u_mix_scale);
+    v_wedge = window_wedge(wedges[a_wedge], u_camera_pos.xyz, window_to_world(), u_scale,
+                           u_mix_scale);
     gl_Position = u_view_proj * a_position;
 }

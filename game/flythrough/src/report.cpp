@@ -439,8 +439,14 @@ std::string report_html(const std::vector<RunResult>& runs, const json& summary,
                     b.segments.push_back({"gpu " + it.key(), it->get<double>()});
             bars.push_back(std::move(b));
         }
+        // A reference method (hh:N) can be 100x the others: a log axis keeps them readable.
+        double lo = INFINITY, hi = 0.0;
+        for (const PlotSeries& ps : lines)
+            for (double y : ps.y)
+                if (y > 0.0) lo = std::min(lo, y), hi = std::max(hi, y);
+        const bool log_y = hi > 10.0 * lo;
         o += "<h3>Frame time along the path (first repeat)</h3>" +
-             svg_line_plot(lines, "path time (s)", "frame ms") +
+             svg_line_plot(lines, "path time (s)", "frame ms", false, log_y) +
              "<h3>Stage breakdown (medians; CPU silhouettes/wedges are summed over jobs, so "
              "they can exceed their wall share)</h3>" +
              svg_stacked_bars(bars, "ms") + "\n";

@@ -118,6 +118,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "lights") return {1, 2, 4, 8};
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
+    if (param == "fill") return {0, 1, 2};
     return {};
 }
 
@@ -157,7 +158,7 @@ int run_sweep(const Options& opt) {
     if (values.empty())
         return fail(Error::make(Errc::InvalidArgument,
                                 "--sweep: unknown parameter '{}' (expected triangles, lights, "
-                                "resolution or radius)",
+                                "resolution, radius or fill)",
                                 opt.sweep));
     auto methods = parse_methods(opt.methods);
     if (!methods) return fail(methods.error());
@@ -195,6 +196,14 @@ int run_sweep(const Options& opt) {
                                         "--sweep resolution: {} is outside 16..8192", v));
             spec.width = spec.height = int(v);
             spec.label = fmt::format("resolution={}", int(v));
+        } else if (opt.sweep == "fill") {
+            // The LI pass's fill switches (WedgePassOptions): 0 off, 1 split_hard, 2 + gate.
+            if (!(v == 0 || v == 1 || v == 2))
+                return fail(Error::make(Errc::InvalidArgument,
+                                        "--sweep fill: {} is not 0 (off), 1 (split) or 2 (gate)",
+                                        v));
+            spec.wedge_pass = {.split_hard = v >= 1, .gate = v == 2};
+            spec.label = fmt::format("fill={}", v == 0 ? "off" : v == 1 ? "split" : "gate");
         } else {
             if (!(v >= 0 && v <= 1e4))
                 return fail(
