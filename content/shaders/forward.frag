@@ -4,6 +4,14 @@
 // encodes it.
 #include "lighting.glsl"
 
+// The renderer compiles the light count and the visibility mode in (one program per pair): a
+// loop with a constant trip count is unrolled, and on llvmpipe that alone saves a quarter of
+// the pass. Without them, the frame uniforms' values.
+#ifndef FORWARD_LIGHTS
+#define FORWARD_LIGHTS u_counts.x
+#define FORWARD_VIS u_counts.y
+#endif
+
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -40,9 +48,9 @@ void main() {
     // (its back faces are culled, and a smooth normal turning away at a silhouette stays dark).
     s.normal = u_two_sided && dot(n, v) < 0.0 ? -n : n;
 
-    int mode = u_counts.y;
+    const int mode = FORWARD_VIS;
     vec3 direct = vec3(0.0);
-    for (int i = 0; i < u_counts.x; ++i) {
+    for (int i = 0; i < FORWARD_LIGHTS; ++i) {
         float vis = mode == VIS_PER_LIGHT ? li_layer(i) : 1.0;
         direct += vis * shade_light(i, s, v);
     }

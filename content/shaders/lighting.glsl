@@ -19,7 +19,8 @@ vec3 light_radiance(int i, vec3 p, out vec3 l) {
     float atten = 1.0 / dist2;
     float range = u_light_color[i].w;
     if (range > 0.0) {
-        float x = clamp(1.0 - pow(dist2 / (range * range), 2.0), 0.0, 1.0);
+        float q = dist2 / (range * range);
+        float x = clamp(1.0 - q * q, 0.0, 1.0);
         atten *= x * x;
     }
     return u_light_color[i].rgb * atten;

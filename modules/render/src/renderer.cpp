@@ -83,6 +83,24 @@ void Renderer::create_targets() {
     }
 }
 
+const gpu::Program& Renderer::forward_program(int lights, VisibilityMode vis) {
+    const int v = std::clamp(int(vis), 0, 2);
+    lights = std::clamp(lights, 0, int(limits::kMaxLights));
+    gpu::ProgramHandle& h = forward_variants_[size_t(lights)][size_t(v)];
+    if (!h.valid() && !forward_failed_[size_t(lights)][size_t(v)]) {
+        auto p = shaders_->load(
+            fmt::format("forward_{}_{}", lights, v), {"mesh.vert", "forward.frag"},
+            {fmt::format("FORWARD_LIGHTS {}", lights), fmt::format("FORWARD_VIS {}", v)});
+        if (p) {
+            h = *p;
+        } else {
+            log::error("render", "{} (shading with the generic program)", p.error().message);
+            forward_failed_[size_t(lights)][size_t(v)] = true;
+        }
+    }
+    return shaders_->get(h.valid() ? h : forward_program_);
+}
+
 void Renderer::draw_meshes(const gpu::Program& program, bool with_materials) {
     // World-space triangles are counter-clockwise seen from their front even under mirrored
     // nodes (WorldGeometry::mirrored), so one front-face rule holds for every mesh.
@@ -185,7 +203,7 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
         glDepthFunc(GL_GREATER);
         glDepthMask(GL_TRUE);
     }
-    const gpu::Program& fp = shaders_->get(forward_program_);
+    const gpu::Program& fp = forward_program(int(lights_.size()), vis);
     fp.use();
     li_.bind(1);
     draw_meshes(fp, true);

@@ -5,12 +5,14 @@
 #pragma once
 
 #include "penumbra/core/image.hpp"
+#include "penumbra/core/limits.hpp"
 #include "penumbra/ecs/registry.hpp"
 #include "penumbra/gpu/framebuffer.hpp"
 #include "penumbra/gpu/pass_timer.hpp"
 #include "penumbra/gpu/shader_library.hpp"
 #include "penumbra/render/render_pass.hpp"
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -105,12 +107,18 @@ private:
     Status init(const RendererOptions& options);
     void create_targets();
     void draw_meshes(const gpu::Program& program, bool with_materials);
+    // The shading program with the light count and visibility mode compiled in (forward.frag);
+    // the generic one (both read from the frame uniforms) when a variant does not compile.
+    const gpu::Program& forward_program(int lights, VisibilityMode vis);
 
     RendererOptions options_;
     std::unique_ptr<gpu::ShaderLibrary> shaders_;
     std::unique_ptr<SkyPass> sky_;
     std::unique_ptr<LightSpheresPass> light_spheres_;
     gpu::ProgramHandle depth_program_, forward_program_;
+    // [lights][visibility mode]: loaded on first use; failed_ marks variants that did not compile.
+    std::array<std::array<gpu::ProgramHandle, 3>, limits::kMaxLights + 1> forward_variants_;
+    std::array<std::array<bool, 3>, limits::kMaxLights + 1> forward_failed_{};
     gpu::PassTimer timer_;
     GpuScene scene_;
     gpu::Buffer frame_ubo_;
