@@ -119,6 +119,50 @@ TEST_F(FramePipelineTest, FillSwitchesKeepTheLiLayers) {
     }
 }
 
+TEST_F(FramePipelineTest, HalfResolutionVisibilityStaysCloseToFullForEveryMethod) {
+    // RendererOptions::half_res_visibility: any pass runs against a half-size depth and its LI
+    // is upsampled by nearest depth. Away from silhouettes and self-shadow terminators (a few
+    // pixels wide) it follows the full-resolution LI; it never leaves [0, 255], and the shading
+    // layers are all written (nothing stale from the last full-size frame).
+    ecs::Registry reg;
+    scene::instantiate(reg, test::make_test_scene({0.4f, 2, true}));
+    auto r = make_renderer(160, 120, test::content_dir() / "shaders", false);
+    ASSERT_TRUE(r);
+    pipeline::FramePipeline frame(*r);
+    frame.li().mode = shadow::LiMode::PerLight;
+    const auto view = camera(reg, 160, 120);
+    for (const char* name : {"wedges", "hard", "exact:64", "pcss"}) {
+        auto method = shadow::parse_shadow_method(name);
+        ASSERT_TRUE(method);
+        ASSERT_TRUE(frame.set_method(*method));
+        auto layers = [&](bool half) {
+            r->options().half_res_visibility = half;
+            frame.run(reg, jobs_, view);
+            return std::vector{r->read_li(0), r->read_li(1)};
+        };
+        const auto full = layers(false), half = layers(true);
+        const auto depth = r->read_depth();
+        for (size_t l = 0; l < full.size(); ++l) {
+            double sum = 0.0;
+            size_t n = 0, far_off = 0;
+            for (size_t i = 0; i < full[l].size(); ++i) {
+                EXPECT_TRUE(half[l][i] >= 0.0f && half[l][i] <= 255.0f) << name;
+                if (depth[i] <= 0.0f) continue;
+                const double d = std::abs(double(half[l][i]) - full[l][i]) / 255.0;
+                sum += d;
+                far_off += d > 0.25;
+                ++n;
+            }
+            ASSERT_GT(n, 1000u);
+            std::printf("[ pipeline ] half-resolution %-8s layer %zu: MAE %.4f, %.2f%% off by "
+                        "more than 0.25\n",
+                        name, l, sum / double(n), 100.0 * double(far_off) / double(n));
+            EXPECT_LT(sum / double(n), 0.03) << name << " layer " << l;
+            EXPECT_LT(double(far_off) / double(n), 0.04) << name << " layer " << l;
+        }
+    }
+}
+
 TEST_F(FramePipelineTest, HookRunsAfterTransformsAndBeforeTheLightList) {
     ecs::Registry reg;
     scene::instantiate(reg, test::make_test_scene({0.3f, 2, true}));

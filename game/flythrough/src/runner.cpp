@@ -60,6 +60,7 @@ RunSpec base_spec(const Options& opt) {
     s.li_per_light = opt.li_mode == "per-light";
     s.falloff = opt.falloff;
     s.wedge_pass = {.split_hard = opt.li_split || opt.li_gate, .gate = opt.li_gate};
+    s.li_half = opt.li_half;
     s.debug_wedges = opt.debug_wedges;
     s.debug_li = opt.debug_li;
     return s;

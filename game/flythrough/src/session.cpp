@@ -127,6 +127,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
     reg.clear();
     renderer.gpu_scene().clear(); // textures are keyed by model address: never reuse them
     renderer.set_visibility_pass(nullptr);
+    renderer.options().half_res_visibility = spec.li_half;
     renderer.set_debug_view(spec.debug_li ? render::DebugView::LiBuffer : render::DebugView::None);
     if (renderer.width() != spec.width || renderer.height() != spec.height)
         renderer.resize(spec.width, spec.height);

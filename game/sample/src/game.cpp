@@ -189,6 +189,7 @@ int Game::setup() {
         return fail(Error::make(Errc::InvalidArgument, "--method {}: the game plays with {}",
                                 opt_.method, fmt::join(controls_.methods, ", ")));
     controls_.method = opt_.method;
+    controls_.li_half = opt_.li_half;
     if (terrain_geometry_.valid())
         reg.get<scene::WorldGeometry>(terrain_geometry_).casts_shadows = opt_.terrain_casts;
     apply_controls();

@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
     cli.add_option("--method", opt.method, "shadows: wedges | hard | none")
         ->check(CLI::IsMember({"wedges", "hard", "none"}))
         ->capture_default_str();
+    cli.add_flag("--li-half", opt.li_half,
+                 "shadows (the LI pass) at half resolution, upsampled by nearest depth");
     cli.add_flag("--terrain-casts", opt.terrain_casts,
                  "let the terrain cast wedges too (many more wedges)");
     cli.add_flag("--debug", opt.debug, "open the debug overlay at start (F1)");

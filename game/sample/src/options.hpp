@@ -26,6 +26,7 @@ struct Options {
     int lights = 3;
     std::string method = "wedges"; // wedges | hard | none
     bool terrain_casts = false;    // the terrain's own wedges (costly on llvmpipe)
+    bool li_half = false;          // shadows at half resolution (RendererOptions)
     bool debug = false;            // start with the debug overlay open
     bool quiet = false;
 };

@@ -107,6 +107,11 @@ bool shadow_controls_panel(ShadowControls& c) {
     changed |= ImGui::Checkbox("silhouettes", &c.silhouettes);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("LI buffer", &c.li_buffer);
+    changed |= ImGui::Checkbox("LI split", &c.li_split);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("LI gate", &c.li_gate);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("LI half resolution", &c.li_half);
     changed |= ImGui::SliderFloat("light radius x", &c.radius_scale, 0.0f, 4.0f, "%.2f");
     if (c.light_count_slider)
         changed |= ImGui::SliderInt("lights", &c.light_count, c.min_lights, c.max_lights);

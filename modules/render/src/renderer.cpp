@@ -2,6 +2,7 @@
 // and the LI array the shadow pass writes into.
 #include "penumbra/render/renderer.hpp"
 
+#include "half_visibility.hpp"
 #include "light_spheres_pass.hpp"
 #include "sky_pass.hpp"
 
@@ -71,16 +72,20 @@ void Renderer::create_targets() {
     frame_fbo_.attach_color(0, color_);
     frame_fbo_.attach_depth(depth_);
     if (auto s = frame_fbo_.check(); !s) log::error("render", "{}", s.error().message);
-    // One FBO per LI layer so wedge passes get the hardware depth test against the pre-pass
-    // (a layered colour attachment cannot be combined with a non-layered depth texture).
-    li_fbos_.clear();
-    for (int layer = 0; layer < kLiLayers; ++layer) {
-        auto fbo = gpu::Framebuffer::create();
-        fbo.attach_color_layer(0, li_, layer);
-        fbo.attach_depth(depth_);
-        if (auto s = fbo.check(); !s) log::error("render", "{}", s.error().message);
-        li_fbos_.push_back(std::move(fbo));
+    li_fbos_ = li_layer_framebuffers(li_, depth_);
+}
+
+bool Renderer::ensure_half() {
+    if (half_) return true;
+    if (half_failed_) return false;
+    auto h = HalfVisibility::create(*shaders_);
+    if (!h) {
+        log::error("render", "{} (visibility at full resolution)", h.error().message);
+        half_failed_ = true;
+        return false;
     }
+    half_ = std::move(*h);
+    return true;
 }
 
 const gpu::Program& Renderer::forward_program(int lights, VisibilityMode vis) {
@@ -182,7 +187,32 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
     timer_.end();
 
     // Visibility (LI) pass from the shadow module.
-    if (visibility_) {
+    if (visibility_ && options_.half_res_visibility && ensure_half()) {
+        half_->resize(li_);
+        timer_.begin("li_half_depth");
+        half_->downsample(*shaders_, depth_);
+        timer_.end();
+        // The pass sees a half-size frame: its viewport in the uniforms too.
+        FrameUniforms hu = u;
+        hu.viewport = glm::vec4(float(half_->width()), float(half_->height()),
+                                1.0f / float(half_->width()), 1.0f / float(half_->height()));
+        frame_ubo_.update(0, std::span<const FrameUniforms>(&hu, 1));
+        frame_ubo_.bind_base(GL_UNIFORM_BUFFER, 0);
+        FrameContext ctx{camera,           lights_, half_->depth(), frame_ubo_, half_->li(),
+                         half_->li_fbos(), timer_,  *shaders_,      scene_};
+        visibility_->execute(ctx);
+        frame_ubo_.update(0, std::span<const FrameUniforms>(&u, 1));
+        frame_ubo_.bind_base(GL_UNIFORM_BUFFER, 0);
+        // The layers the shading reads (the mix too: LiMode::Both fills it beside per light).
+        std::vector<int> layers;
+        if (vis == VisibilityMode::PerLight)
+            for (int k = 0; k < int(lights_.size()); ++k)
+                layers.push_back(k);
+        if (vis != VisibilityMode::None) layers.push_back(kMixLayer);
+        timer_.begin("li_upsample");
+        half_->upsample(*shaders_, li_, depth_, layers);
+        timer_.end();
+    } else if (visibility_) {
         FrameContext ctx{camera,   lights_, depth_,    frame_ubo_, li_,
                          li_fbos_, timer_,  *shaders_, scene_};
         visibility_->execute(ctx);

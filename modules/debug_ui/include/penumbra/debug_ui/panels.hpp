@@ -54,7 +54,10 @@ struct ShadowControls {
     bool falloff = true; // s' = 3s^2 - 2s^3 [§4.2]; on: the game's default (its README says why)
     bool wedge_wireframe = false; // ShadowDebugView
     bool silhouettes = false;
-    bool li_buffer = false;    // the LI buffer as the image (Renderer DebugView::LiBuffer)
+    bool li_buffer = false; // the LI buffer as the image (Renderer DebugView::LiBuffer)
+    // The LI pass's fill switches: WedgePassOptions split_hard / gate (wedges only) and
+    // RendererOptions::half_res_visibility (every method).
+    bool li_split = false, li_gate = false, li_half = false;
     float radius_scale = 1.0f; // multiplies every light's radius
     int light_count = 3;
     int max_lights = 4;

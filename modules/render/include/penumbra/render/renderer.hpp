@@ -22,6 +22,7 @@ namespace penumbra::render {
 
 class SkyPass;
 class LightSpheresPass;
+class HalfVisibility;
 
 // The backdrop where nothing was drawn: a vertical gradient (and stars) instead of the flat
 // clear colour. Linear colours.
@@ -54,6 +55,10 @@ struct RendererOptions {
     // drawn and lit two-sided.
     bool cull_single_sided = true;
     std::optional<Sky> sky; // none: the flat clear_color
+    // Switch: the visibility pass at half resolution against a half-size depth (the nearest of
+    // each 2x2), its LI upsampled by nearest depth. A quarter of the pass's fill, at the price
+    // of the LI's detail below two pixels (README "Half-resolution visibility").
+    bool half_res_visibility = false;
     LightSpheres light_spheres;
 };
 
@@ -110,11 +115,14 @@ private:
     // The shading program with the light count and visibility mode compiled in (forward.frag);
     // the generic one (both read from the frame uniforms) when a variant does not compile.
     const gpu::Program& forward_program(int lights, VisibilityMode vis);
+    bool ensure_half(); // the half-resolution targets' programs; false (logged once) if broken
 
     RendererOptions options_;
     std::unique_ptr<gpu::ShaderLibrary> shaders_;
     std::unique_ptr<SkyPass> sky_;
     std::unique_ptr<LightSpheresPass> light_spheres_;
+    std::unique_ptr<HalfVisibility> half_; // created when half_res_visibility is first on
+    bool half_failed_ = false;
     gpu::ProgramHandle depth_program_, forward_program_;
     // [lights][visibility mode]: loaded on first use; failed_ marks variants that did not compile.
     std::array<std::array<gpu::ProgramHandle, 3>, limits::kMaxLights + 1> forward_variants_;
