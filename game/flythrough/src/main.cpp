@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     cli.add_option("--sweep", opt.sweep,
                    "sweep one parameter: triangles (procedural caster, 1k..1M) | lights (1..8) | "
                    "resolution (square) | radius | fill (the LI pass's switches: 0 off, "
-                   "1 --li-split, 2 --li-gate)")
+                   "1 --li-split, 2 --li-gate, 3 --li-half)")
         ->check(CLI::IsMember({"triangles", "lights", "resolution", "radius", "fill"}));
     cli.add_option("--values", opt.sweep_values, "the sweep's values (default per parameter)")
         ->delimiter(',');

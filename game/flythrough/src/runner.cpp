@@ -119,7 +119,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "lights") return {1, 2, 4, 8};
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
-    if (param == "fill") return {0, 1, 2};
+    if (param == "fill") return {0, 1, 2, 3};
     return {};
 }
 
@@ -198,13 +198,17 @@ int run_sweep(const Options& opt) {
             spec.width = spec.height = int(v);
             spec.label = fmt::format("resolution={}", int(v));
         } else if (opt.sweep == "fill") {
-            // The LI pass's fill switches (WedgePassOptions): 0 off, 1 split_hard, 2 + gate.
-            if (!(v == 0 || v == 1 || v == 2))
+            // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate (WedgePassOptions), 3
+            // half-resolution visibility (RendererOptions).
+            if (!(v == 0 || v == 1 || v == 2 || v == 3))
                 return fail(Error::make(Errc::InvalidArgument,
-                                        "--sweep fill: {} is not 0 (off), 1 (split) or 2 (gate)",
+                                        "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate) or "
+                                        "3 (half)",
                                         v));
-            spec.wedge_pass = {.split_hard = v >= 1, .gate = v == 2};
-            spec.label = fmt::format("fill={}", v == 0 ? "off" : v == 1 ? "split" : "gate");
+            spec.wedge_pass = {.split_hard = v == 1 || v == 2, .gate = v == 2};
+            spec.li_half = v == 3;
+            static constexpr const char* kFill[] = {"off", "split", "gate", "half"};
+            spec.label = fmt::format("fill={}", kFill[int(v)]);
         } else {
             if (!(v >= 0 && v <= 1e4))
                 return fail(
