@@ -30,13 +30,7 @@ float falloff(float s) { return s * s * (3.0 - 2.0 * s); }
 // reciprocal precomputed per wedge (recip as GpuWedge's, side = left_dir.w, right_dir.w). The
 // result is homogeneous of degree 0 in the distances: scaled by a common positive factor (the
 // window-space planes of wedge_window.glsl) it does not change.
-float wedge_s_from(float f, float b, float l, float r, vec4 recip, vec2 side) {
-    float t_lf = f * recip.x;
-    float t_lb = b * recip.y;
-    float t_rf = f * recip.z;
-    float t_rb = b * recip.w;
-    float t_l = l * side.x;
-    float t_r = r * side.y;
+float wedge_s_t(float t_lf, float t_lb, float t_rf, float t_rb, float t_l, float t_r) {
     float den_l = t_lf + t_lb;
     float den_r = t_rf + t_rb;
     float den_side = t_l + t_r;
@@ -45,6 +39,10 @@ float wedge_s_from(float f, float b, float l, float r, vec4 recip, vec2 side) {
     if (den > 0.0) return clamp(num / den, 0.0, 1.0);
     if (den_l > 0.0 && den_r > 0.0) return clamp(0.5 * (t_lb / den_l + t_rb / den_r), 0.0, 1.0);
     return 0.5;
+}
+
+float wedge_s_from(float f, float b, float l, float r, vec4 recip, vec2 side) {
+    return wedge_s_t(f * recip.x, b * recip.y, f * recip.z, b * recip.w, l * side.x, r * side.y);
 }
 
 float wedge_s(GpuWedge w, vec3 p) {

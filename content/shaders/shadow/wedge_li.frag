@@ -31,10 +31,10 @@ void main() {
     float c = window_quad_crossing(v_wedge, x) + window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
 #endif
 #if WEDGE_ROUND
-    o_li = round(v_wedge.scale.x * c); // the paper's integer LI buffer
-    o_mix = round(v_wedge.scale.y * c);
+    o_li = round(v_wedge.extra.z * c); // the paper's integer LI buffer
+    o_mix = round(v_wedge.extra.w * c);
 #else
-    o_li = v_wedge.scale.x * c;
-    o_mix = v_wedge.scale.y * c;
+    o_li = v_wedge.extra.z * c;
+    o_mix = v_wedge.extra.w * c;
 #endif
 }
