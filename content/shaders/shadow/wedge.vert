@@ -12,13 +12,9 @@ layout(std430, binding = 1) readonly buffer Wedges { GpuWedge wedges[]; };
 layout(location = 0) in vec4 a_position;
 layout(location = 1) in uint a_wedge;
 
-uniform float u_scale;     // 255 or 255/n
-uniform float u_mix_scale; // 255/n into the second target (LiMode::Both; else unattached)
-
 flat out WindowWedge v_wedge;
 
 void main() {
-    v_wedge = window_wedge(wedges[a_wedge], u_camera_pos.xyz, window_to_world(), u_scale,
-                           u_mix_scale);
+    v_wedge = window_wedge(wedges[a_wedge], u_camera_pos.xyz, window_to_world());
     gl_Position = u_view_proj * a_position;
 }

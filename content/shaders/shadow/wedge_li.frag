@@ -14,6 +14,9 @@
 layout(early_fragment_tests) in;
 
 layout(binding = 2) uniform sampler2D u_scene_depth; // a copy of the pre-pass depth
+// Read once, at the end, by the fragments that get that far (a flat input costs every block).
+uniform float u_scale;     // 255 or 255/n
+uniform float u_mix_scale; // 255/n into the second target (LiMode::Both; else unattached)
 
 flat in WindowWedge v_wedge;
 layout(location = 0) out float o_li;
@@ -31,10 +34,10 @@ void main() {
     float c = window_quad_crossing(v_wedge, x) + window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
 #endif
 #if WEDGE_ROUND
-    o_li = round(v_wedge.extra.z * c); // the paper's integer LI buffer
-    o_mix = round(v_wedge.extra.w * c);
+    o_li = round(u_scale * c); // the paper's integer LI buffer
+    o_mix = round(u_mix_scale * c);
 #else
-    o_li = v_wedge.extra.z * c;
-    o_mix = v_wedge.extra.w * c;
+    o_li = u_scale * c;
+    o_mix = u_mix_scale * c;
 #endif
 }

@@ -10,17 +10,20 @@
 #pragma once
 #include "wedge_eval.glsl"
 
-// Eleven vec4s: on llvmpipe a triangle's flat inputs cost per 4x4 block it touches, whether or
-// not the depth test keeps a fragment, so Eq. 2-3's reciprocals are folded into the planes.
+// Ten vec4s: on llvmpipe a triangle's flat inputs cost per 4x4 block it touches, whether or not
+// the depth test keeps a fragment, so Eq. 2-3's reciprocals are folded into the planes and the
+// three planes through the eye, which hold every pixel's ray (no depth term in window space), are
+// packed three floats each.
 struct WindowWedge {
     // Window-space planes, outward like GpuWedge's; front scaled by recip.x, back by recip.y,
     // left by left_dir.w, right by right_dir.w, so their values are Eq. 2-3's t directly.
     vec4 front, back, left, right;
-    vec4 quad, cut_left, cut_right;          // window-space planes
-    vec4 cross_left, cross_right, cross_edge; // > 0: E -> P leaves the quad past that boundary
-    // x: recip.z / recip.x (t_rf = t_lf x), its sign + when E is on the quad's lit side;
-    // y: recip.w / recip.y (t_rb = t_lb y); z, w: the pass's k (255 or 255/n) and the mix 255/n.
-    vec4 extra;
+    vec4 quad, cut_left, cut_right; // window-space planes
+    // The planes through E and the quad's side and edge lines, (a, b, d) of a·x + b·y + d, > 0
+    // where E -> P leaves the quad past that boundary: left = cross0.xyz, right = (cross0.w,
+    // cross1.xy), edge = (cross1.zw, cross2.x). cross2.y: recip.z / recip.x (t_rf = t_lf y), its
+    // sign + when E is on the quad's lit side; cross2.z: recip.w / recip.y (t_rb = t_lb z).
+    vec4 cross0, cross1, cross2;
 };
 
 // World plane -> window space: the plane as a row vector times window_to_world.
@@ -34,8 +37,7 @@ vec4 crossing_plane(vec4 quad, vec4 side, vec3 e) {
     return (dq > 0.0 ? 1.0 : -1.0) * (dq * side - ds * quad);
 }
 
-WindowWedge window_wedge(GpuWedge w, vec3 e, mat4 window_to_world, float scale,
-                         float mix_scale) {
+WindowWedge window_wedge(GpuWedge w, vec3 e, mat4 window_to_world) {
     WindowWedge o;
     o.front = window_plane(w.front * w.recip.x, window_to_world);
     o.back = window_plane(w.back * w.recip.y, window_to_world);
@@ -44,12 +46,14 @@ WindowWedge window_wedge(GpuWedge w, vec3 e, mat4 window_to_world, float scale,
     o.quad = window_plane(w.quad, window_to_world);
     o.cut_left = window_plane(w.cut_left, window_to_world);
     o.cut_right = window_plane(w.cut_right, window_to_world);
-    o.cross_left = window_plane(crossing_plane(w.quad, w.left, e), window_to_world);
-    o.cross_right = window_plane(crossing_plane(w.quad, w.right, e), window_to_world);
-    o.cross_edge = window_plane(crossing_plane(w.quad, w.edge, e), window_to_world);
+    vec4 l = window_plane(crossing_plane(w.quad, w.left, e), window_to_world);
+    vec4 r = window_plane(crossing_plane(w.quad, w.right, e), window_to_world);
+    vec4 g = window_plane(crossing_plane(w.quad, w.edge, e), window_to_world);
     // The reciprocals are positive (safe_recip): the sign can carry E's side of the quad.
     float e_side = plane_distance(w.quad, e) > 0.0 ? 1.0 : -1.0;
-    o.extra = vec4(e_side * w.recip.z / w.recip.x, w.recip.w / w.recip.y, scale, mix_scale);
+    o.cross0 = vec4(l.xyw, r.x);
+    o.cross1 = vec4(r.yw, g.xy);
+    o.cross2 = vec4(g.w, e_side * w.recip.z / w.recip.x, w.recip.w / w.recip.y, 0.0);
     return o;
 }
 
@@ -67,17 +71,18 @@ float window_correction(WindowWedge w, vec3 x, bool use_falloff) {
     if (!window_corrects(w, x)) return 0.0;
     // Inside, every distance is <= 0: Eq. 2-3's clamps at 0 do nothing.
     float t_lf = -window_distance(w.front, x), t_lb = -window_distance(w.back, x);
-    float s = wedge_s_t(t_lf, t_lb, t_lf * abs(w.extra.x), t_lb * w.extra.y,
+    float s = wedge_s_t(t_lf, t_lb, t_lf * abs(w.cross2.y), t_lb * w.cross2.z,
                         -window_distance(w.left, x), -window_distance(w.right, x));
     if (use_falloff) s = falloff(s);
     return s - (window_distance(w.quad, x) > 0.0 ? 1.0 : 0.0);
 }
 
 float window_quad_crossing(WindowWedge w, vec3 x) {
-    bool e_lit = w.extra.x > 0.0;
+    bool e_lit = w.cross2.y > 0.0;
     if (e_lit == (window_distance(w.quad, x) > 0.0)) return 0.0;
-    if (window_distance(w.cross_left, x) > 0.0 || window_distance(w.cross_right, x) > 0.0 ||
-        window_distance(w.cross_edge, x) > 0.0)
+    if (dot(w.cross0.xy, x.xy) + w.cross0.z > 0.0 ||
+        dot(vec2(w.cross0.w, w.cross1.x), x.xy) + w.cross1.y > 0.0 ||
+        dot(w.cross1.zw, x.xy) + w.cross2.x > 0.0)
         return 0.0;
     return e_lit ? -1.0 : 1.0;
 }
