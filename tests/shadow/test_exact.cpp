@@ -237,6 +237,74 @@ TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
     EXPECT_EQ(outside, 0);
 }
 
+// Every point where an edge changes a sample's count lies inside one of the convex pieces the
+// list pass rasterizes for it (its influence hull cut to the receivers' box and to the dihedral
+// pieces): the pieces, not only their boxes, are conservative.
+class ExactPieces : public ::testing::TestWithParam<ShadowLight> {};
+
+TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    const ShadowLight light = GetParam();
+    s.build(light);
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
+    ExactHulls hulls;
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    // Pieces: triangles grouped by the vertex range append_hull gave each (pieces share none).
+    struct Piece {
+        uint32_t edge;
+        std::vector<glm::dvec4> planes;
+    };
+    std::vector<Piece> pieces;
+    std::vector<int> piece_of(hulls.vertices.size(), -1);
+    for (const auto* list : {&hulls.far_indices, &hulls.near_indices})
+        for (size_t t = 0; t + 2 < list->size(); t += 3) {
+            const uint32_t i0 = (*list)[t], i1 = (*list)[t + 1], i2 = (*list)[t + 2];
+            int& id = piece_of[i0];
+            if (id < 0) {
+                id = int(pieces.size());
+                pieces.push_back({hulls.vertices[i0].wedge, {}});
+            }
+            piece_of[i1] = piece_of[i2] = id;
+            const glm::dvec3 a(hulls.vertices[i0].position), b(hulls.vertices[i1].position),
+                c(hulls.vertices[i2].position);
+            const glm::dvec3 n = glm::cross(b - a, c - a);
+            const double len = glm::length(n), extent = glm::length(glm::dvec3(hi - lo));
+            if (len < 1e-6 * extent * extent) continue; // a sliver: its plane means nothing
+            pieces[size_t(id)].planes.push_back(glm::dvec4(n / len, -glm::dot(n / len, a)));
+        }
+    std::vector<bool> unbounded(s.edges.size(), false);
+    for (uint32_t e : hulls.unbounded)
+        unbounded[e] = true;
+    int checked = 0, outside = 0;
+    const ExactOptions o{.samples = 64, .closed_form = false};
+    for (glm::vec3 p : probe_points(2.9f, 16, 3))
+        for (size_t e = 0; e < s.edges.size(); ++e) {
+            if (unbounded[e] || exact_visibility(p, light, {&s.edges[e], 1}, 0, o) == 1.0f)
+                continue;
+            ++checked;
+            bool inside = false;
+            for (const Piece& pc : pieces) {
+                if (pc.edge != e) continue;
+                bool in = true;
+                for (const glm::dvec4& pl : pc.planes)
+                    in = in && glm::dot(glm::dvec3(pl), glm::dvec3(p)) + pl.w <= 1e-4;
+                inside = inside || in;
+            }
+            outside += !inside;
+        }
+    EXPECT_GT(checked, 200);
+    EXPECT_EQ(outside, 0) << "of " << checked;
+}
+
+// A light high above, and one just above the sphere and the torus (wide influence wedges, cut
+// twice; edges whose line passes through the light have no piece: every pixel of their box's
+// screen rectangle visits them).
+INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
+                         ::testing::Values(ShadowLight{{-0.5f, 4.5f, 0.8f}, 0.8f},
+                                           ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}));
+
 } // namespace
 } // namespace penumbra::shadow
 

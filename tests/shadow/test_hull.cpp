@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace penumbra::shadow::test {
 namespace {
@@ -288,6 +289,19 @@ bool clipped_case(const Wedge& w, float reach, ClippedCase& out) {
     return clip_hull_to_box(out.hull, out.lo, out.hi);
 }
 
+// Every directed edge has its reverse, as often.
+bool closed(const WedgeHull& h) {
+    std::map<std::pair<int, int>, int> directed;
+    for (uint32_t t = 0; t < h.triangle_count; ++t)
+        for (int k = 0; k < 3; ++k)
+            ++directed[{h.triangles[t][k], h.triangles[t][(k + 1) % 3]}];
+    for (const auto& [e, n] : directed) {
+        auto rev = directed.find({e.second, e.first});
+        if (rev == directed.end() || rev->second != n) return false;
+    }
+    return true;
+}
+
 dvec4 triangle_plane(const WedgeHull& h, uint32_t t) {
     dvec3 p0(h.vertices[h.triangles[t][0]]), p1(h.vertices[h.triangles[t][1]]),
         p2(h.vertices[h.triangles[t][2]]);
@@ -318,14 +332,7 @@ TEST(ShadowHullClip, CutHullsAreFiniteClosedAndWoundOutwards) {
                 << cc.hi.z << ", triangles " << h.triangle_count;
             centroid += dvec3(h.vertices[i]) / double(h.vertex_count);
         }
-        std::map<std::pair<int, int>, int> directed;
-        for (uint32_t t = 0; t < h.triangle_count; ++t)
-            for (int k = 0; k < 3; ++k)
-                ++directed[{h.triangles[t][k], h.triangles[t][(k + 1) % 3]}];
-        for (const auto& [e, n] : directed) {
-            auto rev = directed.find({e.second, e.first});
-            EXPECT_TRUE(rev != directed.end() && rev->second == n) << "open cut hull edge";
-        }
+        EXPECT_TRUE(closed(h)) << "open cut hull edge";
         size_t caps = 0;
         for (uint32_t t = 0; t < h.triangle_count; ++t) {
             caps += h.faces[t] == WedgeFace::Far;
@@ -385,6 +392,48 @@ TEST(ShadowHullClip, LeavesHullsAloneWhenNothingIsBeyondThePlaneOrARayDoesNotLea
     EXPECT_EQ(h.triangle_count, before.triangle_count);
     glm::vec4 plane;
     EXPECT_FALSE(hull_clip_plane(h, glm::vec3(1), glm::vec3(-1), plane)); // empty box
+}
+
+TEST(ShadowHullClip, BoxHullsCutByPlanesKeepEveryPointOnTheInnerSide) {
+    // box_hull then clip_wedge_hull (the exact method's regions for edges without a full
+    // influence wedge): each cut keeps exactly the box's part on the negative side, closed and
+    // wound outwards, two cuts in a row included.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const glm::vec3 lo(-1.0f, -0.5f, -2.0f), hi(2.0f, 1.5f, 0.5f);
+    int cut_twice = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        WedgeHull h;
+        box_hull(lo, hi, h);
+        glm::vec4 planes[2];
+        for (glm::vec4& pl : planes) {
+            const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+            const glm::vec3 through = 0.5f * (lo + hi) + 0.8f * glm::vec3(u(rng), u(rng), u(rng));
+            pl = glm::vec4(n, -glm::dot(n, through));
+        }
+        int cuts = 0;
+        for (const glm::vec4& pl : planes)
+            cuts += clip_wedge_hull(h, pl);
+        cut_twice += cuts == 2;
+        ASSERT_TRUE(closed(h)) << "open hull edge, trial " << trial << ", " << cuts << " cuts";
+        // Every box point on the inner side of both planes is inside every triangle's plane.
+        for (int s = 0; s < 200; ++s) {
+            const glm::vec3 p =
+                lo + (hi - lo) * 0.5f * (glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1.0f));
+            bool inner = true;
+            for (const glm::vec4& pl : planes)
+                inner = inner && glm::dot(glm::vec3(pl), p) + pl.w < -1e-3f;
+            if (!inner) continue;
+            for (uint32_t t = 0; t < h.triangle_count; ++t) {
+                const dvec4 tp = triangle_plane(h, t);
+                const double len = glm::length(dvec3(tp)), extent = glm::length(dvec3(hi - lo));
+                if (len < 1e-6 * extent * extent) continue; // a sliver at a vertex on a cut
+                ASSERT_LT(glm::dot(dvec3(tp), dvec3(p)) + tp.w, 1e-4 * len)
+                    << "point outside the cut box, trial " << trial << " triangle " << t;
+            }
+        }
+    }
+    EXPECT_GT(cut_twice, 50);
 }
 
 } // namespace

@@ -324,28 +324,6 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
 
 namespace {
 
-// The box [lo, hi] as a hull: 12 triangles counter-clockwise from outside, each its own face.
-void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull) {
-    hull = WedgeHull{};
-    for (uint32_t i = 0; i < 8; ++i)
-        hull.vertices[i] =
-            glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z, 1.0f);
-    hull.vertex_count = 8;
-    const glm::vec3 centre = 0.5f * (lo + hi);
-    static constexpr uint8_t kQuads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                             {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
-    for (const auto& q : kQuads)
-        for (int half = 0; half < 2; ++half) {
-            uint8_t tri[3] = {q[0], q[1 + half], q[2 + half]};
-            const glm::vec3 a(hull.vertices[tri[0]]), b(hull.vertices[tri[1]]),
-                c(hull.vertices[tri[2]]);
-            if (glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - centre) < 0.0f)
-                std::swap(tri[1], tri[2]);
-            std::copy(tri, tri + 3, hull.triangles[hull.triangle_count]);
-            hull.faces[hull.triangle_count++] = WedgeFace::Far;
-        }
-}
-
 bool has_plane(glm::vec4 plane) {
     return glm::vec3(plane) != glm::vec3(0.0f);
 }

@@ -38,6 +38,10 @@ bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
 // and the function returns false.
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane);
 
+// The box [lo, hi] as a hull clip_wedge_hull can cut: 8 vertices and 12 triangles,
+// counter-clockwise seen from outside, each its own face (WedgeFace::Far).
+void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull);
+
 // The plane clip_wedge_hull cuts a hull at so that the box [lo, hi] stays whole: square to the
 // mean direction of the hull's rays, just beyond the box's farthest corner along it. False when
 // the hull has no vertex at infinity or its rays spread too wide for one plane.
