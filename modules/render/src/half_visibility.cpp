@@ -11,7 +11,7 @@
 namespace penumbra::render {
 
 std::vector<gpu::Framebuffer> li_layer_framebuffers(const gpu::Texture& li,
-                                                   const gpu::Texture& depth) {
+                                                    const gpu::Texture& depth) {
     std::vector<gpu::Framebuffer> fbos;
     for (int layer = 0; layer < kLiLayers; ++layer) {
         auto fbo = gpu::Framebuffer::create();

@@ -22,7 +22,7 @@ namespace penumbra::render {
 // the hardware depth test against the pre-pass (a layered colour attachment cannot be combined
 // with a non-layered depth texture).
 std::vector<gpu::Framebuffer> li_layer_framebuffers(const gpu::Texture& li,
-                                                   const gpu::Texture& depth);
+                                                    const gpu::Texture& depth);
 
 class HalfVisibility {
 public:
