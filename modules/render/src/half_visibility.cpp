@@ -84,19 +84,22 @@ void HalfVisibility::upsample(gpu::ShaderLibrary& shaders, const gpu::Texture& f
     for (size_t first = 0; first < layers.size(); first += gpu::Framebuffer::kMaxColor) {
         const auto group = layers.subspan(
             first, std::min<size_t>(gpu::Framebuffer::kMaxColor, layers.size() - first));
-        std::string key = "li_upsample", list;
-        for (int l : group) {
-            key += fmt::format("_{}", l);
-            list += fmt::format("{}{}", list.empty() ? "" : ",", l);
-        }
-        auto& entry = upsample_[key];
+        uint32_t mask = 0; // the group's layers: the cache key, no string per frame
+        for (int l : group)
+            mask |= 1u << uint32_t(l);
+        Upsampler& entry = upsample_[mask];
         if (!entry.program.valid() && !entry.failed) {
-            auto p = shaders.load(key, {"fullscreen.vert", "li_upsample.frag"},
+            std::string name = "li_upsample", list;
+            for (int l : group) {
+                name += fmt::format("_{}", l);
+                list += fmt::format("{}{}", list.empty() ? "" : ",", l);
+            }
+            auto p = shaders.load(name, {"fullscreen.vert", "li_upsample.frag"},
                                   {fmt::format("UPSAMPLE_COUNT {}", group.size()),
                                    fmt::format("UPSAMPLE_LAYERS {}", list)});
-            if (p)
+            if (p) {
                 entry.program = *p;
-            else {
+            } else {
                 log::error("render", "{}", p.error().message);
                 entry.failed = true;
             }

@@ -10,10 +10,10 @@
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <span>
-#include <string>
 #include <vector>
 
 namespace penumbra::render {
@@ -49,7 +49,7 @@ private:
         bool failed = false;
     };
     gpu::ProgramHandle downsample_;
-    std::map<std::string, Upsampler> upsample_; // by layer list
+    std::map<uint32_t, Upsampler> upsample_; // by layer mask (bit k: layer k)
     gpu::VertexArray empty_;
     gpu::Texture depth_, li_;
     gpu::Framebuffer depth_fbo_;

@@ -204,13 +204,14 @@ void Renderer::render(ecs::Registry& reg, const scene::CameraView& camera,
         frame_ubo_.update(0, std::span<const FrameUniforms>(&u, 1));
         frame_ubo_.bind_base(GL_UNIFORM_BUFFER, 0);
         // The layers the shading reads (the mix too: LiMode::Both fills it beside per light).
-        std::vector<int> layers;
+        std::array<int, kLiLayers> layers;
+        size_t count = 0;
         if (vis == VisibilityMode::PerLight)
             for (int k = 0; k < int(lights_.size()); ++k)
-                layers.push_back(k);
-        if (vis != VisibilityMode::None) layers.push_back(kMixLayer);
+                layers[count++] = k;
+        if (vis != VisibilityMode::None) layers[count++] = kMixLayer;
         timer_.begin("li_upsample");
-        half_->upsample(*shaders_, li_, depth_, layers);
+        half_->upsample(*shaders_, li_, depth_, std::span<const int>(layers.data(), count));
         timer_.end();
     } else if (visibility_) {
         FrameContext ctx{camera,   lights_, depth_,    frame_ubo_, li_,
