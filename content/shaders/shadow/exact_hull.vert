@@ -13,12 +13,10 @@ layout(location = 0) in vec4 a_position;
 layout(location = 1) in uint a_edge;
 
 flat out ExactEdge v_edge;
-flat out uint v_index;
 flat out vec4 v_light;
 flat out mat4 v_window_to_world;
 
 void main() {
-    v_index = a_edge;
     v_edge = edges[u_edge_first + a_edge];
     v_light = u_light;
     v_window_to_world = window_to_world();

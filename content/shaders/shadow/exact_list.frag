@@ -18,7 +18,6 @@ layout(std430, binding = 8) coherent buffer Nodes {
     ExactNode nodes[];
 };
 flat in ExactEdge v_edge;
-flat in uint v_index;
 flat in vec4 v_light; // centre, radius
 flat in mat4 v_window_to_world;
 
