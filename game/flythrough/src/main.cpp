@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     cli.add_option("--sweep", opt.sweep,
                    "sweep one parameter: triangles (procedural caster, 1k..1M) | lights (1..8) | "
                    "resolution (square) | radius | fill (the LI pass's switches: 0 off, "
-                   "1 --li-split, 2 --li-gate, 3 --li-half, 4 --li-binned)")
+                   "1 --li-split, 2 --li-gate, 3 --li-half)")
         ->check(CLI::IsMember({"triangles", "lights", "resolution", "radius", "fill"}));
     cli.add_option("--values", opt.sweep_values, "the sweep's values (default per parameter)")
         ->delimiter(',');
@@ -141,9 +141,6 @@ int main(int argc, char** argv) {
     cli.add_flag("--li-gate", opt.li_gate,
                  "LI pass: the wedge shader only where a hull can hold the scene point (implies "
                  "--li-split)");
-    cli.add_flag("--li-binned", opt.li_binned,
-                 "LI pass: per screen tile, a compute pass over the wedges binned there instead "
-                 "of rasterizing their hulls");
     cli.add_flag("--li-half", opt.li_half,
                  "the visibility pass at half resolution, upsampled by nearest depth (any method)");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");

@@ -38,7 +38,7 @@ struct Options {
     bool profile_finish = true; // glFinish-bracketed pass timing (llvmpipe); false: timer queries
     bool progress = true;
     bool falloff = false;                   // s' = 3s^2 - 2s^3
-    bool li_split = false, li_gate = false, li_binned = false; // the LI pass's fill switches
+    bool li_split = false, li_gate = false; // the LI pass's fill switches (WedgePassOptions)
     bool li_half = false;                   // RendererOptions::half_res_visibility
     bool quiet = false;
     bool verbose = false;

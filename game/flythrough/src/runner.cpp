@@ -59,8 +59,7 @@ RunSpec base_spec(const Options& opt) {
     s.light_radius = opt.light_radius;
     s.li_per_light = opt.li_mode == "per-light";
     s.falloff = opt.falloff;
-    s.wedge_pass = {
-        .split_hard = opt.li_split || opt.li_gate, .gate = opt.li_gate, .binned = opt.li_binned};
+    s.wedge_pass = {.split_hard = opt.li_split || opt.li_gate, .gate = opt.li_gate};
     s.li_half = opt.li_half;
     s.debug_wedges = opt.debug_wedges;
     s.debug_li = opt.debug_li;
@@ -120,7 +119,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "lights") return {1, 2, 4, 8};
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
-    if (param == "fill") return {0, 1, 2, 3, 4};
+    if (param == "fill") return {0, 1, 2, 3};
     return {};
 }
 
@@ -199,16 +198,16 @@ int run_sweep(const Options& opt) {
             spec.width = spec.height = int(v);
             spec.label = fmt::format("resolution={}", int(v));
         } else if (opt.sweep == "fill") {
-            // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate, 4 binned
-            // (WedgePassOptions), 3 half-resolution visibility (RendererOptions).
-            if (!(v == 0 || v == 1 || v == 2 || v == 3 || v == 4))
+            // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate (WedgePassOptions), 3
+            // half-resolution visibility (RendererOptions).
+            if (!(v == 0 || v == 1 || v == 2 || v == 3))
                 return fail(Error::make(Errc::InvalidArgument,
-                                        "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate), "
-                                        "3 (half) or 4 (binned)",
+                                        "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate) or "
+                                        "3 (half)",
                                         v));
-            spec.wedge_pass = {.split_hard = v == 1 || v == 2, .gate = v == 2, .binned = v == 4};
+            spec.wedge_pass = {.split_hard = v == 1 || v == 2, .gate = v == 2};
             spec.li_half = v == 3;
-            static constexpr const char* kFill[] = {"off", "split", "gate", "half", "binned"};
+            static constexpr const char* kFill[] = {"off", "split", "gate", "half"};
             spec.label = fmt::format("fill={}", kFill[int(v)]);
         } else {
             if (!(v >= 0 && v <= 1e4))

@@ -190,7 +190,6 @@ int Game::setup() {
                                 opt_.method, fmt::join(controls_.methods, ", ")));
     controls_.method = opt_.method;
     controls_.li_half = opt_.li_half;
-    controls_.li_binned = opt_.li_binned;
     if (terrain_geometry_.valid())
         reg.get<scene::WorldGeometry>(terrain_geometry_).casts_shadows = opt_.terrain_casts;
     apply_controls();

@@ -62,8 +62,6 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli.add_flag("--li-half", opt.li_half,
                  "shadows (the LI pass) at half resolution, upsampled by nearest depth");
-    cli.add_flag("--li-binned", opt.li_binned,
-                 "shadows: the LI pass per screen tile in a compute pass (no hull rasterization)");
     cli.add_flag("--terrain-casts", opt.terrain_casts,
                  "let the terrain cast wedges too (many more wedges)");
     cli.add_flag("--debug", opt.debug, "open the debug overlay at start (F1)");

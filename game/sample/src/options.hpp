@@ -27,7 +27,6 @@ struct Options {
     std::string method = "wedges"; // wedges | hard | none
     bool terrain_casts = false;    // the terrain's own wedges (costly on llvmpipe)
     bool li_half = false;          // shadows at half resolution (RendererOptions)
-    bool li_binned = false;        // the binned LI pass (WedgePassOptions::binned)
     bool debug = false;            // start with the debug overlay open
     bool quiet = false;
 };

@@ -26,22 +26,6 @@ Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
         programs_[variant] = *p;
     }
     program_ = programs_[variant];
-    if (options_.binned) {
-        const int b = int(li_.falloff) | int(li_.round) << 1;
-        if (!binned_programs_[b].valid()) {
-            auto p = shaders.load(fmt::format("wedge_binned_{}", b), {"shadow/wedge_binned.comp"},
-                                  {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
-                                   fmt::format("WEDGE_ROUND {}", int(li_.round))});
-            if (!p) return p.error();
-            binned_programs_[b] = *p;
-        }
-        binned_program_ = binned_programs_[b];
-        if (!window_program_.valid()) {
-            auto w = shaders.load("wedge_window", {"shadow/wedge_window.comp"});
-            if (!w) return w.error();
-            window_program_ = *w;
-        }
-    }
     if (quad_program_.valid()) return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
     if (!q) return q.error();
@@ -52,8 +36,6 @@ Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
 }
 
 namespace {
-
-constexpr size_t kWindowWedgeBytes = 10 * sizeof(glm::vec4); // WindowWedge (wedge_window.glsl)
 
 void draw_indices(uint32_t first, uint32_t count) {
     glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
@@ -114,54 +96,6 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
     }
 }
 
-void WedgeLiPass::dispatch_light(render::FrameContext& ctx, size_t k, int layer, float scale,
-                                 int mix_layer, float mix_scale) {
-    const gpu::Program& prog = ctx.shaders.get(binned_program_);
-    prog.use();
-    prog.set("u_tiles_x", light_bins_.tiles_x);
-    prog.set("u_bins_first", int(bin_firsts_[k]));
-    prog.set("u_ids_first", int(bin_firsts_[k]) + light_bins_.tiles_x * light_bins_.tiles_y + 1);
-    prog.set("u_layer", layer);
-    prog.set("u_mix_layer", mix_layer);
-    prog.set("u_scale", scale);
-    prog.set("u_mix_scale", mix_scale);
-    // Each dispatch reads what the one before wrote (the mix layer).
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    prog.dispatch(GLuint(light_bins_.tiles_x), GLuint(light_bins_.tiles_y));
-}
-
-void WedgeLiPass::upload_bins(render::FrameContext& ctx) {
-    const FrameShadows& f = frame_;
-    BinView view{.view_proj = ctx.camera.view_proj,
-                 .width = ctx.depth.width(),
-                 .height = ctx.depth.height(),
-                 // Scene points lie beyond the near plane; a little margin for rounding.
-                 .near_w = 0.99f * ctx.camera.znear,
-                 .tile = 8};
-    all_bins_.clear();
-    bin_firsts_.clear();
-    const std::span<const uint32_t> indices(f.indices);
-    for (const LightShadowRange& r : f.lights) {
-        bin_wedges(f.vertices, indices.subspan(r.far_first, r.far_count),
-                   indices.subspan(r.near_first, r.near_count), r.wedge_first, r.wedge_count, view,
-                   bin_scratch_, light_bins_);
-        bin_firsts_.push_back(uint32_t(all_bins_.size()));
-        all_bins_.insert(all_bins_.end(), light_bins_.offsets.begin(), light_bins_.offsets.end());
-        all_bins_.insert(all_bins_.end(), light_bins_.ids.begin(), light_bins_.ids.end());
-    }
-    if (all_bins_.empty()) all_bins_.push_back(0);
-    bins_.ensure_capacity(all_bins_.size() * sizeof(uint32_t));
-    bins_.update(0, std::span<const uint32_t>(all_bins_));
-    if (f.wedges.empty()) return;
-    windows_.ensure_capacity(f.wedges.size() * kWindowWedgeBytes);
-    const gpu::Program& w = ctx.shaders.get(window_program_);
-    w.use();
-    w.set("u_count", unsigned(f.wedges.size()));
-    windows_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
-    w.dispatch(GLuint((f.wedges.size() + 63) / 64));
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-}
-
 void WedgeLiPass::upload() {
     const FrameShadows& f = frame_;
     Stopwatch upload;
@@ -199,7 +133,6 @@ void WedgeLiPass::upload() {
 void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
     const FrameShadows& f = frame_;
     const size_t n = f.lights.size();
-    const bool binned = options_.binned;
     const float mix_scale = n > 0 ? 255.0f / float(n) : 0.0f; // §7: 255/n
     float mix_clear = 0.0f;
     for (const auto& r : f.lights)
@@ -214,20 +147,14 @@ void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
         for (size_t k = 0; k < n; ++k) {
             const LightShadowRange& r = f.lights[k];
             ctx.timer.begin(fmt::format("li_light{}", k));
-            if (binned) {
-                ctx.li_fbos[k].bind_and_viewport();
-                ctx.li_fbos[k].clear_color(0, glm::vec4(255.0f * r.eye_li));
-                dispatch_light(ctx, k, int(k), 255.0f, render::kMixLayer, mix_scale);
-            } else {
-                gpu::Framebuffer& fbo = both_fbos_[k];
-                fbo = gpu::Framebuffer::create();
-                fbo.attach_color_layer(0, ctx.li, int(k));
-                fbo.attach_color_layer(1, ctx.li, render::kMixLayer);
-                fbo.attach_depth(ctx.depth);
-                fbo.bind_and_viewport();
-                fbo.clear_color(0, glm::vec4(255.0f * r.eye_li));
-                draw_light(ctx, r, 255.0f, mix_scale);
-            }
+            gpu::Framebuffer& fbo = both_fbos_[k];
+            fbo = gpu::Framebuffer::create();
+            fbo.attach_color_layer(0, ctx.li, int(k));
+            fbo.attach_color_layer(1, ctx.li, render::kMixLayer);
+            fbo.attach_depth(ctx.depth);
+            fbo.bind_and_viewport();
+            fbo.clear_color(0, glm::vec4(255.0f * r.eye_li));
+            draw_light(ctx, r, 255.0f, mix_scale);
             ctx.timer.end();
         }
     } else if (li_.mode == LiMode::PerLight) {
@@ -236,10 +163,7 @@ void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
             ctx.timer.begin(fmt::format("li_light{}", k));
             ctx.li_fbos[k].bind_and_viewport();
             ctx.li_fbos[k].clear_color(0, glm::vec4(255.0f * r.eye_li));
-            if (binned)
-                dispatch_light(ctx, k, int(k), 255.0f, -1, 0.0f);
-            else
-                draw_light(ctx, r, 255.0f, 0.0f);
+            draw_light(ctx, r, 255.0f, 0.0f);
             ctx.timer.end();
         }
     } else if (n > 0) {
@@ -247,12 +171,8 @@ void WedgeLiPass::draw_layers(render::FrameContext& ctx) {
         gpu::Framebuffer& fbo = ctx.li_fbos[render::kMixLayer];
         fbo.bind_and_viewport();
         fbo.clear_color(0, glm::vec4(mix_clear));
-        for (size_t k = 0; k < n; ++k) {
-            if (binned)
-                dispatch_light(ctx, k, render::kMixLayer, mix_scale, -1, 0.0f);
-            else
-                draw_light(ctx, f.lights[k], mix_scale, 0.0f);
-        }
+        for (const auto& r : f.lights)
+            draw_light(ctx, r, mix_scale, 0.0f);
         ctx.timer.end();
     }
 }
@@ -268,21 +188,6 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
     depth_copy_.update(ctx);
     if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     depth_copy_.texture().bind(2);
-    if (options_.binned) {
-        {
-            ctx.timer.begin("li_bins");
-            upload_bins(ctx);
-            ctx.timer.end();
-        }
-        windows_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
-        bins_.bind_base(GL_SHADER_STORAGE_BUFFER, 4);
-        ctx.li.bind_image(0, GL_READ_WRITE);
-        draw_layers(ctx);
-        // The shading pass samples what the dispatches stored.
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                        GL_FRAMEBUFFER_BARRIER_BIT);
-        return;
-    }
     vao_.bind();
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);

@@ -57,7 +57,7 @@ struct ShadowControls {
     bool li_buffer = false; // the LI buffer as the image (Renderer DebugView::LiBuffer)
     // The LI pass's fill switches: WedgePassOptions split_hard / gate (wedges only) and
     // RendererOptions::half_res_visibility (every method).
-    bool li_split = false, li_gate = false, li_half = false, li_binned = false;
+    bool li_split = false, li_gate = false, li_half = false;
     float radius_scale = 1.0f; // multiplies every light's radius
     int light_count = 3;
     int max_lights = 4;

@@ -16,7 +16,6 @@
 #include "penumbra/shadow/depth_copy.hpp"
 #include "penumbra/shadow/frame.hpp"
 #include "penumbra/shadow/li_settings.hpp"
-#include "penumbra/shadow/wedge_bins.hpp"
 
 #include <array>
 
@@ -32,10 +31,6 @@ struct WedgePassOptions {
     // With split_hard: the wedge shader runs only where a hull's back face lies behind the scene
     // point (marked in the stencil by a trivial pass), §5's depth-bounds culling in stencil form.
     bool gate = false;
-    // Instead of rasterizing the hulls, a compute pass per screen tile walks the wedges binned
-    // there on the CPU (wedge_bins.hpp) after culling them against the tile's depth range; it
-    // evaluates every wedge fully (split_hard and gate do not apply). README "Binned".
-    bool binned = false;
 };
 
 class WedgeLiPass : public render::VisibilityPass {
@@ -54,26 +49,14 @@ private:
     void draw_layers(render::FrameContext& ctx); // per light, mix or both, as li_.mode asks
     void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                     float mix_scale);
-    // The binned form of draw_light: light k adds into `layer` (x scale) and, when mix_layer
-    // >= 0, into mix_layer (x mix_scale).
-    void dispatch_light(render::FrameContext& ctx, size_t k, int layer, float scale,
-                        int mix_layer, float mix_scale);
-    void upload_bins(render::FrameContext& ctx); // every light's bins and window-space wedges
 
     const FrameShadows& frame_;
     const LiSettings& li_;
     gpu::ProgramHandle program_, quad_program_, gate_program_; // program_: this frame's variant
     std::array<gpu::ProgramHandle, 8> programs_; // falloff | round << 1 | split_hard << 2
-    gpu::ProgramHandle window_program_, binned_program_; // binned_program_: this frame's variant
-    std::array<gpu::ProgramHandle, 4> binned_programs_;  // falloff | round << 1
     WedgePassOptions options_;
     bool program_failed_ = false;
     gpu::Buffer wedges_, vertices_, indices_, quads_;
-    gpu::Buffer windows_, bins_; // binned: WindowWedge per wedge; every light's bins
-    WedgeBins light_bins_;
-    WedgeBinScratch bin_scratch_;
-    std::vector<uint32_t> all_bins_;   // every light's offsets then ids, concatenated
-    std::vector<uint32_t> bin_firsts_; // per light: where its offsets start in all_bins_
     gpu::VertexArray vao_, quad_vao_;
     DepthCopy depth_copy_;
     std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
