@@ -18,7 +18,8 @@ layout(binding = 3) uniform sampler2D u_hard;        // 1 - h: the quads' count,
 
 layout(std430, binding = 1) readonly buffer Edges { ExactEdge edges[]; };
 layout(std430, binding = 6) readonly buffer Unbounded { uint unbounded[]; };
-layout(std430, binding = 7) readonly buffer Pattern { vec2 pattern[]; }; // unit-disk samples
+// The unit-disk samples (exact_disk_sample), compiled in by the pass: constants, not loads.
+const vec2 pattern[32 * EXACT_WORDS] = vec2[](EXACT_PATTERN);
 layout(r32ui, binding = 0) uniform readonly uimage2D u_heads;
 layout(std430, binding = 8) readonly buffer Nodes {
     uint count;    // this light's nodes

@@ -28,6 +28,18 @@ void draw_indices(uint32_t first, uint32_t count) {
                    reinterpret_cast<const void*>(size_t(first) * sizeof(uint32_t)));
 }
 
+// The sample pattern compiled into the resolve as constants: on llvmpipe a buffer load is one per
+// lane even where every lane reads the same sample, and the loads cost more than the tests.
+// Nine significant digits give back the same floats, so the GPU and the CPU model share samples.
+std::string pattern_define(int n) {
+    std::string s = "EXACT_PATTERN ";
+    for (int k = 0; k < n; ++k) {
+        const glm::vec2 g = exact_disk_sample(k, n);
+        s += fmt::format("{}vec2({:.9g}, {:.9g})", k ? ", " : "", g.x, g.y);
+    }
+    return s;
+}
+
 // The list store as the shaders lay it out (std430): count, capacity and peak, padded to the
 // nodes' 16-byte alignment, then ExactNode (x0, x1, next, delta, full, pad) each.
 constexpr size_t kNodesHeader = 16;
@@ -51,7 +63,7 @@ Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     if (!l) return l.error();
     auto r = shaders.load(fmt::format("exact_resolve_{}", words),
                           {"fullscreen.vert", "shadow/exact_resolve.frag"},
-                          {fmt::format("EXACT_WORDS {}", words)});
+                          {fmt::format("EXACT_WORDS {}", words), pattern_define(words * 32)});
     if (!r) return r.error();
     quad_program_ = *q, list_program_ = *l, resolve_program_ = *r;
     program_words_ = words;
@@ -84,14 +96,6 @@ void ExactLiPass::upload() {
             hull_vao_.vertex_buffer(0, hull_vertices_, 0, sizeof(GpuWedgeVertex));
             if (hull_indices_) hull_vao_.index_buffer(hull_indices_);
         }
-    }
-    const int n = sample_count(li_);
-    if (pattern_samples_ != n) {
-        std::vector<glm::vec2> pattern(static_cast<size_t>(n));
-        for (int k = 0; k < n; ++k)
-            pattern[size_t(k)] = exact_disk_sample(k, n);
-        upload_to(pattern_, pattern);
-        pattern_samples_ = n;
     }
     if (!empty_vao_) empty_vao_ = gpu::VertexArray::create();
     if (!unbounded_) upload_to(unbounded_, std::vector<uint32_t>{0}); // bound, never read
@@ -241,7 +245,6 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
     if (edges_) edges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     unbounded_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
-    pattern_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
     depth_copy_.texture().bind(2);
     hard_.bind(3);
     glDisable(GL_DEPTH_TEST);

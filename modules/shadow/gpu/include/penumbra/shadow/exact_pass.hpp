@@ -63,10 +63,8 @@ private:
     gpu::ProgramHandle quad_program_, list_program_, resolve_program_;
     int program_words_ = 0; // the resolve's EXACT_WORDS
     bool program_failed_ = false;
-    gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, tile_first_, tile_items_,
-        pattern_, nodes_;
+    gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, nodes_;
     uint32_t node_capacity_ = 0, allocated_nodes_ = 0;
-    int pattern_samples_ = 0;
     gpu::VertexArray quad_vao_, hull_vao_, rect_vao_, empty_vao_;
     gpu::Buffer rects_;
     std::vector<GpuWedgeVertex> rect_vertices_; // unbounded edges' screen rectangles
