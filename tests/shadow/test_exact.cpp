@@ -22,10 +22,15 @@ TEST(ExactMethod, ParsesSampleCounts) {
     EXPECT_EQ(m->kind, MethodKind::Exact);
     EXPECT_EQ(m->samples, kExactDefaultSamples);
     EXPECT_EQ(m->name(), "exact");
-    auto m128 = parse_shadow_method("exact:128");
+    EXPECT_EQ(m->samples, 128);
+    auto m128 = parse_shadow_method("exact:128"); // the default, named as such
     ASSERT_TRUE(m128);
     EXPECT_EQ(m128->samples, 128);
-    EXPECT_EQ(m128->name(), "exact:128");
+    EXPECT_EQ(m128->name(), "exact");
+    auto m64 = parse_shadow_method("exact:64");
+    ASSERT_TRUE(m64);
+    EXPECT_EQ(m64->samples, 64);
+    EXPECT_EQ(m64->name(), "exact:64");
     for (const char* bad : {"exact:0", "exact:33", "exact:288", "exact:", "exact:+64", "exact:64x"})
         EXPECT_FALSE(parse_shadow_method(bad)) << bad;
     for (std::string_view menu : kShadowMethodMenu)

@@ -14,7 +14,7 @@ layout(r32ui, binding = 0) uniform coherent uimage2D u_heads; // ~0u: empty
 layout(std430, binding = 8) coherent buffer Nodes {
     uint count;    // this light's nodes
     uint capacity;
-    uint peak;     // the most any light of the frame needed (read back by the pass)
+    uint pad;      // (each light's count is copied out after its list pass)
     ExactNode nodes[];
 };
 flat in ExactEdge v_edge;
@@ -35,7 +35,6 @@ void main() {
     ProjectedEdge q;
     if (!light_frame(p, v_light, f) || !exact_project(v_edge, p, f, q)) return;
     uint node = atomicAdd(count, 1u);
-    atomicMax(peak, node + 1u);
-    if (node >= capacity) return; // counted in peak: the pass grows the store next frame
+    if (node >= capacity) return; // still counted: the pass grows the store next frame
     nodes[node] = exact_node(q, imageAtomicExchange(u_heads, px, node));
 }

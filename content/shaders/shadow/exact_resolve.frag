@@ -24,7 +24,7 @@ layout(r32ui, binding = 0) uniform readonly uimage2D u_heads;
 layout(std430, binding = 8) readonly buffer Nodes {
     uint count;    // this light's nodes
     uint capacity;
-    uint peak;     // the most any light of the frame needed (read back by the pass)
+    uint pad;      // (each light's count is copied out after its list pass)
     ExactNode nodes[];
 };
 

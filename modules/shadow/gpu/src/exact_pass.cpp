@@ -1,12 +1,14 @@
 #include "penumbra/shadow/exact_pass.hpp"
 
 #include "penumbra/core/clock.hpp"
+#include "penumbra/core/limits.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/gl.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 
 namespace penumbra::shadow {
 
@@ -40,7 +42,7 @@ std::string pattern_define(int n) {
     return s;
 }
 
-// The list store as the shaders lay it out (std430): count, capacity and peak, padded to the
+// The list store as the shaders lay it out (std430): count and capacity, padded to the
 // nodes' 16-byte alignment, then ExactNode (x0, x1, next, delta, full, pad) each.
 constexpr size_t kNodesHeader = 16;
 constexpr size_t kNodeBytes = 32;
@@ -259,12 +261,11 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
 // The lists' node count of the light just drawn: past the store's capacity, the lists lost
 // edges this frame (said once) and the store grows for the next.
 void ExactLiPass::check_list_overflow() {
-    if (!nodes_) return;
-    uint32_t peak = 0;
-    nodes_.read(8, std::as_writable_bytes(std::span<uint32_t>(&peak, 1)));
+    if (!nodes_ || counted_lights_ == 0) return;
+    std::array<uint32_t, penumbra::limits::kMaxLights> counts{};
+    light_counts_.read(0, std::as_writable_bytes(std::span(counts.data(), counted_lights_)));
+    const uint32_t peak = *std::max_element(counts.begin(), counts.begin() + counted_lights_);
     stats_.list_nodes = peak;
-    const uint32_t zero = 0;
-    nodes_.update(8, std::span<const uint32_t>(&zero, 1));
     if (peak > node_capacity_) {
         log::warn("shadow",
                   "exact: {} list entries for a store of {}: the last frame lost edges; "
@@ -300,11 +301,17 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         ctx.li_fbos[render::kMixLayer].clear_color(0, glm::vec4(n > 0 ? 0.0f : 255.0f));
     }
     both_fbos_.resize(n);
+    if (!light_counts_)
+        light_counts_ = gpu::Buffer::create(penumbra::limits::kMaxLights * sizeof(uint32_t));
+    counted_lights_ = std::min(n, size_t(penumbra::limits::kMaxLights));
     for (size_t k = 0; k < n; ++k) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
         hard_count(ctx, r);
         build_lists(ctx, r);
+        if (k < counted_lights_)
+            glCopyNamedBufferSubData(nodes_.id(), light_counts_.id(), 0,
+                                     GLintptr(k * sizeof(uint32_t)), sizeof(uint32_t));
         gpu::Framebuffer* target = &ctx.li_fbos[render::kMixLayer];
         if (per_light && mix) {
             // One resolve into two targets. Rebuilt each frame: never stale when the renderer

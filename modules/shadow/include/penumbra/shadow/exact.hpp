@@ -26,6 +26,7 @@
 #pragma once
 
 #include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/li_settings.hpp"
 #include "penumbra/shadow/silhouette.hpp"
 #include "penumbra/shadow/wedge.hpp"
 
@@ -55,11 +56,6 @@ struct alignas(16) GpuExactEdge {
     glm::vec4 plane_back{0.0f};
 };
 static_assert(sizeof(GpuExactEdge) == 64);
-
-// Light samples of exact:N. N is a multiple of 32 (one 32-bit mask word per 32 samples).
-inline constexpr int kExactMinSamples = 32;
-inline constexpr int kExactMaxSamples = 256;
-inline constexpr int kExactDefaultSamples = 64;
 
 // Appends the potential silhouette edges of one caster for one light (centre c, radius r): every
 // edge unless both its triangles face the whole sphere the same way; an open edge unless its

@@ -41,7 +41,7 @@ inline constexpr std::string_view kShadowMethodMenu[] = {
 inline constexpr int kMaxHhSamples = 4096;
 
 // Parses one method name (case-sensitive, no surrounding spaces). hh:N takes a decimal N in
-// [1, max_hh_samples]; a tool may allow fewer samples than the pass can take. exact is exact:64;
+// [1, max_hh_samples]; a tool may allow fewer samples than the pass can take. exact is exact:128;
 // exact:N takes a multiple of 32 in [32, 256]. Errors are
 // InvalidArgument and quote the bad string.
 Result<ShadowMethod> parse_shadow_method(std::string_view text, int max_hh_samples = kMaxHhSamples);

@@ -64,6 +64,10 @@ private:
     int program_words_ = 0; // the resolve's EXACT_WORDS
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, nodes_;
+    // Each light's node count, copied on the GPU after its list pass and read the next frame
+    // (a copy instead of an atomic max in every list fragment).
+    gpu::Buffer light_counts_;
+    size_t counted_lights_ = 0;
     uint32_t node_capacity_ = 0, allocated_nodes_ = 0;
     gpu::VertexArray quad_vao_, hull_vao_, rect_vao_, empty_vao_;
     gpu::Buffer rects_;
