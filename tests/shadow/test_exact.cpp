@@ -7,6 +7,9 @@
 #include "penumbra/shadow/exact.hpp"
 #include "penumbra/shadow/method.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -346,6 +349,50 @@ TEST(ExactInfluence, WedgeHoldsEveryPointTheEdgeChanges) {
     }
     EXPECT_GT(checked, 1000);
     EXPECT_EQ(missed, 0);
+}
+
+// The depth range a box's points can have, for the rectangles of edges without a hull: every
+// point of the box in front of the eye lies within it, and the range is tight (a corner).
+TEST(ExactHulls, BoxDepthHoldsEveryVisiblePointOfTheBox) {
+    // Reversed-Z infinite perspective, as scene::perspective_reversed_infinite.
+    glm::mat4 proj(0.0f);
+    proj[0][0] = 1.2f, proj[1][1] = 1.6f, proj[2][3] = -1.0f, proj[3][2] = 0.05f;
+    const glm::mat4 vp = proj * glm::lookAt(glm::vec3(3, 2, 6), glm::vec3(0), glm::vec3(0, 1, 0));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-8.0f, 8.0f), t(0.0f, 1.0f);
+    int visible = 0;
+    for (int box = 0; box < 200; ++box) {
+        glm::vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+        const glm::vec3 lo = glm::min(a, b), hi = glm::max(a, b);
+        float near = 0.0f, far = 0.0f;
+        exact_box_depth(lo, hi, vp, near, far);
+        ASSERT_LE(far, near);
+        float seen_near = 0.0f, seen_far = 1.0f; // what the samples reach
+        for (int k = 0; k < 208; ++k) {          // the corners, then points inside
+            const glm::vec3 f = k < 8 ? glm::vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1)
+                                      : glm::vec3(t(rng), t(rng), t(rng));
+            const glm::vec4 c = vp * glm::vec4(lo + (hi - lo) * f, 1.0f);
+            if (c.w <= 0.05f) continue; // behind the near plane: never a scene point
+            const float z = c.z / c.w;
+            EXPECT_GE(z, far * (1.0f - 1e-5f)) << box;
+            EXPECT_LE(z, near * (1.0f + 1e-5f)) << box;
+            seen_near = std::max(seen_near, z), seen_far = std::min(seen_far, z);
+            ++visible;
+        }
+        // Where the whole box is in front, the range is tight: its corners reach both ends.
+        bool in_front = true;
+        for (int i = 0; i < 8; ++i)
+            in_front &= (vp * glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y,
+                                        (i & 4) ? hi.z : lo.z, 1.0f))
+                            .w > 0.05f;
+        if (in_front) {
+            EXPECT_LT(near, 1.0f) << box;
+            EXPECT_GT(far, 0.0f) << box;
+            EXPECT_NEAR(seen_far, far, 1e-5f * far) << box;
+            EXPECT_NEAR(seen_near, near, 1e-5f * near) << box;
+        }
+    }
+    EXPECT_GT(visible, 10000);
 }
 
 } // namespace

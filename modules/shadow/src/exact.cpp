@@ -372,6 +372,18 @@ void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::
     }
 }
 
+void exact_box_depth(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, float& near,
+                     float& far) {
+    // Depth is znear / w_view (monotone in w), so the box's extremes are at corners.
+    near = 0.0f, far = 1.0f;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec4 c = view_proj * glm::vec4((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y,
+                                                  (i & 4) ? hi.z : lo.z, 1.0f);
+        const float z = c.w > 0.0f ? std::min(c.z / c.w, 1.0f) : 1.0f;
+        near = std::max(near, z), far = std::min(far, z);
+    }
+}
+
 bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::vec3 rlo,
                       glm::vec3 rhi, glm::vec3& lo, glm::vec3& hi) {
     if (!glm::all(glm::lessThanEqual(rlo, rhi))) return false;

@@ -174,8 +174,13 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
         exact_box_ndc(lo, hi, ctx.camera.view_proj, nlo, nhi);
         nlo = glm::max(nlo, glm::vec2(-1.0f)), nhi = glm::min(nhi, glm::vec2(1.0f));
         if (!(nlo.x < nhi.x && nlo.y < nhi.y)) return;
+        // At the box's farthest depth (a hair beyond), depth-tested: a point behind the box
+        // cannot be in it. (Its nearest depth culled nothing measurable on grid_spheres.)
+        float znear = 1.0f, zfar = 0.0f;
+        exact_box_depth(lo, hi, ctx.camera.view_proj, znear, zfar);
+        const float z = 0.999f * zfar;
         auto corner = [&](float x, float y) {
-            return GpuWedgeVertex{.position = inv * glm::vec4(x, y, 1.0f, 1.0f), .wedge = e};
+            return GpuWedgeVertex{.position = inv * glm::vec4(x, y, z, 1.0f), .wedge = e};
         };
         rect_vertices_.insert(rect_vertices_.end(),
                               {corner(nlo.x, nlo.y), corner(nhi.x, nlo.y), corner(nhi.x, nhi.y),
@@ -202,14 +207,16 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     glEnable(GL_DEPTH_CLAMP);
     glEnable(GL_CULL_FACE);
     if (hull_indices) hull_vao_.bind();
+    // An edge matters only at points inside its hull: far hulls' front faces must lie in front
+    // of the scene point, near hulls' back faces (the eye may be inside) behind it.
+    glEnable(GL_DEPTH_TEST);
     if (r.exact_far_count) {
-        glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_GREATER);
         glCullFace(GL_BACK);
         draw_indices(r.exact_far_first, r.exact_far_count);
     }
     if (r.exact_near_count) {
-        glDisable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
         glCullFace(GL_FRONT);
         draw_indices(r.exact_near_first, r.exact_near_count);
     }
@@ -222,7 +229,7 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
             rect_vao_.vertex_buffer(0, rects_, 0, sizeof(GpuWedgeVertex));
         }
         rects_.update(0, std::span<const GpuWedgeVertex>(rect_vertices_));
-        glDisable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
         rect_vao_.bind();
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(rect_vertices_.size()));
     }

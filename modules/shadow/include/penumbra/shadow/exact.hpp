@@ -141,4 +141,10 @@ bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::v
 void exact_box_ndc(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, glm::vec2& ndc_min,
                    glm::vec2& ndc_max);
 
+// The reversed-Z NDC depths of a world box's nearest and farthest points (view_proj from
+// perspective_reversed_infinite: depth grows towards the eye, 1 at the near plane): the depth
+// range any point inside it can have. near is 1 when part of the box reaches the near plane.
+void exact_box_depth(glm::vec3 lo, glm::vec3 hi, const glm::mat4& view_proj, float& near,
+                     float& far);
+
 } // namespace penumbra::shadow
