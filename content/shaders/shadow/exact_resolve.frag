@@ -139,20 +139,16 @@ float visibility(int h, LightFrame f) {
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(u_scene_depth, px, 0).r;
-    if (depth <= 0.0) { // no receiver (reversed-Z clear): lit
-        o_li = u_scale;
-        o_mix = u_mix_scale;
-        return;
-    }
-    int h = int(round(1.0 - texelFetch(u_hard, px, 0).r));
-    float v = h <= 0 ? 1.0 : 0.0; // no edge crosses the light from here: the hard count decides
     uint head = imageLoad(u_heads, px).r;
-    bool any = head != ~0u || u_unbounded_count > 0u;
+    // exact_base.frag wrote V from h alone. On llvmpipe an `if` or a loop runs its body for
+    // every lane, masked; a discard is what lets a block with nothing to count leave.
+    if (depth <= 0.0 || (head == ~0u && u_unbounded_count == 0u)) discard;
+    int h = int(round(1.0 - texelFetch(u_hard, px, 0).r));
+    float v0 = h <= 0 ? 1.0 : 0.0; // what exact_base.frag wrote
+    float v = v0;
     LightFrame f;
     vec3 p = exact_point(window_to_world(), gl_FragCoord.xy, depth);
-    // A loop rather than an if: llvmpipe runs a divergent branch's body with the lanes masked
-    // off, but leaves a loop that no lane enters at once (README "exact": measured).
-    for (int once = any ? 1 : 0; once > 0; --once) {
+    for (int once = 1; once > 0; --once) { // `break` leaves V to the hard count
         if (!light_frame(p, u_light, f)) break;
         for (int i = 0; i < EXACT_WORDS; ++i) {
             c0[i] = (h & 1) != 0 ? ~0u : 0u;
@@ -166,6 +162,6 @@ void main() {
             count_edge(edges[u_edge_first + unbounded[u_unbounded_first + i]], p, f);
         v = visibility(h, f);
     }
-    o_li = u_scale * v;
-    o_mix = u_mix_scale * v;
+    o_li = u_scale * (v - v0);
+    o_mix = u_mix_scale * (v - v0);
 }

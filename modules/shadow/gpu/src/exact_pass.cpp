@@ -67,7 +67,9 @@ Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
                           {"fullscreen.vert", "shadow/exact_resolve.frag"},
                           {fmt::format("EXACT_WORDS {}", words), pattern_define(words * 32)});
     if (!r) return r.error();
-    quad_program_ = *q, list_program_ = *l, resolve_program_ = *r;
+    auto b = shaders.load("exact_base", {"fullscreen.vert", "shadow/exact_base.frag"});
+    if (!b) return b.error();
+    quad_program_ = *q, list_program_ = *l, resolve_program_ = *r, base_program_ = *b;
     program_words_ = words;
     return {};
 }
@@ -241,6 +243,18 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
 void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
                           gpu::Framebuffer& target, float scale, float mix_scale) {
     target.bind_and_viewport();
+    depth_copy_.texture().bind(2);
+    hard_.bind(3);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND); // layers cleared to 0: each light adds its own V
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    empty_vao_.bind();
+    const gpu::Program& base = ctx.shaders.get(base_program_);
+    base.use();
+    base.set("u_scale", scale);
+    base.set("u_mix_scale", mix_scale);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
     const gpu::Program& p = ctx.shaders.get(resolve_program_);
     p.use();
     p.set("u_light", glm::vec4(r.light.centre, r.light.radius));
@@ -254,13 +268,6 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 8);
     if (edges_) edges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
     unbounded_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
-    depth_copy_.texture().bind(2);
-    hard_.bind(3);
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND); // layers cleared to 0: each light adds its own V
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    empty_vao_.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);
 }

@@ -60,7 +60,7 @@ private:
     const LiSettings& li_;
     ExactPassOptions options_;
     ExactPassStats stats_;
-    gpu::ProgramHandle quad_program_, list_program_, resolve_program_;
+    gpu::ProgramHandle quad_program_, list_program_, resolve_program_, base_program_;
     int program_words_ = 0; // the resolve's EXACT_WORDS
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, nodes_;
