@@ -1,9 +1,10 @@
 #version 450 core
 // The exact method's list pass: a hull fragment whose scene point the edge can change a light
-// sample's count at (exact_project) pushes the edge, as projected there, onto the pixel's list, a linked list through
-// one atomic counter (Yang et al.'s per-pixel lists). Convex hulls give each pixel one fragment
-// per edge: front faces against the scene depth, or back faces without it where the eye may be
-// inside.
+// sample's count at (exact_project) pushes the edge, as projected there, onto the pixel's list,
+// a linked list through one atomic counter (Yang et al.'s per-pixel lists). Convex hulls give
+// each pixel one fragment per edge: front faces in front of the scene point, or back faces
+// behind it where the eye may be inside; edges without a hull, a rectangle at their box's far
+// depth.
 #include "../frame.glsl"
 #include "exact_eval.glsl"
 
