@@ -285,6 +285,13 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
     std::vector<bool> unbounded(s.edges.size(), false);
     for (uint32_t e : hulls.unbounded)
         unbounded[e] = true;
+    // Edges through the light have pieces too (checked below with the rest).
+    int through_light = 0;
+    Wedge w;
+    for (size_t e = 0; e < s.edges.size(); ++e)
+        through_light += !unbounded[e] && !exact_influence_wedge(glm::vec3(s.edges[e].a),
+                                                                 glm::vec3(s.edges[e].b), light, w);
+    EXPECT_GT(through_light, 20); // 44 and 64 of about 430
     int checked = 0, outside = 0;
     const ExactOptions o{.samples = 64, .closed_form = false};
     for (glm::vec3 p : probe_points(2.9f, 16, 3))
@@ -307,8 +314,8 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
 }
 
 // A light high above, and one just above the sphere and the torus (wide influence wedges, cut
-// twice; edges whose line passes through the light have no piece: every pixel of their box's
-// screen rectangle visits them).
+// twice). Both have edges whose line passes through the light, whose piece is their box cut to
+// the pyramid around their cone.
 INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
                          ::testing::Values(ShadowLight{{-0.5f, 4.5f, 0.8f}, 0.8f},
                                            ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}));

@@ -418,6 +418,44 @@ bool all_outside(const WedgeHull& hull, glm::vec4 plane) {
     return true;
 }
 
+// For an edge whose line passes through the light (no plane through it is tangent to the
+// sphere): the box [lo, hi] cut to a square pyramid around the cone every point where the edge
+// can change a sample lies in. From a point p, the edge covers light point l when some edge point
+// e lies between them: p = e + t(e - l), t >= 0. With a the end from which b points away from the
+// centre c, e - a and every a - l lie in the circular cone of directions around u = (a - c)/|a - c|
+// with half-angle max(asin(r/|a - c|), angle(b - a, u)); a convex cone holds the sums, so every
+// such p lies in that cone from apex a. Each pyramid face is tangent to it along a generator.
+// False (the caller keeps a screen rectangle) where the cone is too wide or the hull comes out
+// empty.
+bool through_light_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 lo, glm::vec3 hi,
+                        float margin, WedgeHull& hull, glm::vec4 (&faces)[4]) {
+    glm::vec3 a(e.a), b(e.b);
+    const glm::vec3 c = light.centre;
+    if (glm::dot(b - a, a - c) < 0.0f) std::swap(a, b);
+    const float d = glm::length(a - c);
+    if (!(d > light.radius * 1.0001f)) return false;
+    const glm::vec3 u = (a - c) / d;
+    float theta = std::asin(std::min(light.radius / d, 1.0f));
+    const float len = glm::length(b - a);
+    if (len > 0.0f) {
+        const float cos_ab = glm::dot(b - a, u) / len;
+        if (!(cos_ab > 0.0f)) return false;
+        theta = std::max(theta, std::acos(std::min(cos_ab, 1.0f)));
+    }
+    if (!(theta < 1.396f)) return false; // 80 degrees: wider, the pyramid is no tighter
+    const glm::vec3 ref = std::abs(u.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    const glm::vec3 t1 = glm::normalize(ref - glm::dot(ref, u) * u), t2 = glm::cross(u, t1);
+    box_hull(lo - margin, hi + margin, hull);
+    const glm::vec3 sides[4] = {t1, -t1, t2, -t2};
+    for (int k = 0; k < 4; ++k) {
+        const glm::vec3 n = -std::sin(theta) * u + std::cos(theta) * sides[k];
+        faces[k] = glm::vec4(n, -glm::dot(n, a) - margin); // moved out by the margin
+        if (all_outside(hull, faces[k])) return false;
+        clip_wedge_hull(hull, faces[k]);
+    }
+    return hull.triangle_count > 0;
+}
+
 void append_hull(const WedgeHull& hull, uint32_t edge, std::vector<GpuWedgeVertex>& vertices,
                  std::vector<uint32_t>& indices) {
     const uint32_t base = uint32_t(vertices.size());
@@ -440,9 +478,28 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
     for (size_t i = 0; i < edges.size(); ++i) {
         const GpuExactEdge& e = edges[i];
         if (!influence_hull(e, light, receivers_min, receivers_max, w, hull)) {
-            out.unbounded.push_back(uint32_t(i));
             glm::vec3 lo, hi;
-            if (exact_region_box(e, light, receivers_min, receivers_max, lo, hi))
+            glm::vec4 faces[4];
+            const bool boxed = exact_region_box(e, light, receivers_min, receivers_max, lo, hi);
+            if (boxed && through_light_hull(e, light, lo, hi, margin, hull, faces)) {
+                // Drawn whole (no dihedral cuts: those left sliver holes in the image).
+                bool near = glm::all(glm::lessThanEqual(lo - near_radius - margin, eye)) &&
+                            glm::all(glm::lessThanEqual(eye, hi + near_radius + margin));
+                for (const glm::vec4& f : faces)
+                    near = near && plane_at(f, eye) <= near_radius;
+                append_hull(hull, uint32_t(i), out.vertices,
+                            near ? out.near_indices : out.far_indices);
+                glm::vec3 box_lo(INFINITY), box_hi(-INFINITY);
+                for (uint32_t v = 0; v < hull.vertex_count; ++v) {
+                    box_lo = glm::min(box_lo, glm::vec3(hull.vertices[v]));
+                    box_hi = glm::max(box_hi, glm::vec3(hull.vertices[v]));
+                }
+                out.boxes.insert(out.boxes.end(),
+                                 {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
+                continue;
+            }
+            out.unbounded.push_back(uint32_t(i));
+            if (boxed)
                 out.boxes.insert(out.boxes.end(), {glm::vec4(lo, 0.0f), glm::vec4(hi, 0.0f)});
             else
                 out.boxes.insert(out.boxes.end(), {glm::vec4(0, 0, 0, 1), glm::vec4(0.0f)});

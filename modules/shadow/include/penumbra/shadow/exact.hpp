@@ -102,9 +102,11 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
 // seen from one light; edge indices local to `edges`):
 //  - the region inside the receivers' box as triangles: the influence wedge's hull cut to the box
 //    and to the two dihedral pieces where the edge's k is not 0 ({fwd(p) < 0 <= back(p)} and the
-//    reverse). Hulls the eye may be inside (within near_radius of every plane) go to
-//    near_indices, drawn with back faces and no depth test; edges with no bounded hull to
-//    `unbounded`.
+//    reverse). An edge whose line passes through the light gets its region box cut to a square
+//    pyramid around the cone from its end that holds its region (exact.cpp: through_light_hull),
+//    uncut by the dihedral planes. Hulls the eye may be inside (within near_radius of every
+//    plane) go to near_indices, drawn with back faces behind the scene point; edges with no
+//    bounded hull to `unbounded`.
 //  - a world box of that region per edge (boxes[2i], boxes[2i + 1]: min and max; min.w = 1 where
 //    no box bounds it, min > max where it misses the receivers' box): the screen rectangles of
 //    the edges with no hull.
