@@ -248,22 +248,19 @@ TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
 // Every point where an edge changes a sample's count lies inside one of the convex pieces the
 // list pass rasterizes for it (its influence hull cut to the receivers' box and to the dihedral
 // pieces): the pieces, not only their boxes, are conservative.
-class ExactPieces : public ::testing::TestWithParam<ShadowLight> {};
+// The hulls' pieces as planes: triangles grouped by the vertex range append_hull gave each
+// (pieces share none); slivers' planes are left out (they mean nothing).
+struct Piece {
+    uint32_t edge;
+    std::vector<glm::dvec4> planes;
+    bool holds(glm::vec3 p, double tolerance) const {
+        for (const glm::dvec4& pl : planes)
+            if (glm::dot(glm::dvec3(pl), glm::dvec3(p)) + pl.w > tolerance) return false;
+        return true;
+    }
+};
 
-TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
-    Scene s;
-    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
-    const ShadowLight light = GetParam();
-    s.build(light);
-    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
-    ExactHulls hulls;
-    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
-    // Pieces: triangles grouped by the vertex range append_hull gave each (pieces share none).
-    struct Piece {
-        uint32_t edge;
-        std::vector<glm::dvec4> planes;
-    };
+std::vector<Piece> hull_pieces(const ExactHulls& hulls, glm::vec3 lo, glm::vec3 hi) {
     std::vector<Piece> pieces;
     std::vector<int> piece_of(hulls.vertices.size(), -1);
     for (const auto* list : {&hulls.far_indices, &hulls.near_indices})
@@ -279,9 +276,24 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
                 c(hulls.vertices[i2].position);
             const glm::dvec3 n = glm::cross(b - a, c - a);
             const double len = glm::length(n), extent = glm::length(glm::dvec3(hi - lo));
-            if (len < 1e-6 * extent * extent) continue; // a sliver: its plane means nothing
+            if (len < 1e-6 * extent * extent) continue;
             pieces[size_t(id)].planes.push_back(glm::dvec4(n / len, -glm::dot(n / len, a)));
         }
+    return pieces;
+}
+
+class ExactPieces : public ::testing::TestWithParam<ShadowLight> {};
+
+TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    const ShadowLight light = GetParam();
+    s.build(light);
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
+    ExactHulls hulls;
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
     std::vector<bool> unbounded(s.edges.size(), false);
     for (uint32_t e : hulls.unbounded)
         unbounded[e] = true;
@@ -300,13 +312,8 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
                 continue;
             ++checked;
             bool inside = false;
-            for (const Piece& pc : pieces) {
-                if (pc.edge != e) continue;
-                bool in = true;
-                for (const glm::dvec4& pl : pc.planes)
-                    in = in && glm::dot(glm::dvec3(pl), glm::dvec3(p)) + pl.w <= 1e-4;
-                inside = inside || in;
-            }
+            for (const Piece& pc : pieces)
+                inside = inside || (pc.edge == e && pc.holds(p, 1e-4));
             outside += !inside;
         }
     EXPECT_GT(checked, 200);
@@ -319,6 +326,56 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
 INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
                          ::testing::Values(ShadowLight{{-0.5f, 4.5f, 0.8f}, 0.8f},
                                            ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}));
+
+// An edge whose line passes through the light: every point of its region (an edge point e, a
+// light point l, p = e + t(e - l)) inside the receivers' box lies in its piece, the region box cut
+// to the pyramid around the cone. Sampled on the region itself, its rim included (l on the
+// sphere's silhouette from e), where a cone too narrow would show.
+TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    const ShadowLight light{{1.2f, 2.0f, 1.0f}, 0.5f};
+    s.build(light);
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
+    ExactHulls hulls;
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    int edges = 0, checked = 0, outside = 0;
+    Wedge w;
+    for (size_t e = 0; e < s.edges.size(); ++e) {
+        const glm::vec3 a(s.edges[e].a), b(s.edges[e].b);
+        if (exact_influence_wedge(a, b, light, w)) continue; // a regular piece
+        const Piece* piece = nullptr;
+        for (const Piece& pc : pieces)
+            if (pc.edge == e) piece = &pc;
+        if (!piece) continue; // kept as a rectangle
+        ++edges;
+        for (int k = 0; k < 400; ++k) {
+            const glm::vec3 q = a + u01(rng) * (b - a);
+            // A light point on the sphere's silhouette seen from q (k even: the line from it
+            // through q is tangent to the sphere, the cone's rim) or anywhere on the sphere.
+            const glm::vec3 axis = glm::normalize(q - light.centre);
+            const float c = light.radius / glm::length(q - light.centre);
+            glm::vec3 g =
+                glm::normalize(glm::vec3(u01(rng) - 0.5f, u01(rng) - 0.5f, u01(rng) - 0.5f));
+            if (k % 2 == 0)
+                g = c * axis +
+                    std::sqrt(1.0f - c * c) * glm::normalize(g - glm::dot(g, axis) * axis);
+            const glm::vec3 l = light.centre + light.radius * g;
+            const glm::vec3 p = q + (8.0f * u01(rng)) * (q - l);
+            if (!glm::all(glm::lessThanEqual(lo, p)) || !glm::all(glm::lessThanEqual(p, hi)))
+                continue;
+            ++checked;
+            outside += !piece->holds(p, 1e-4);
+        }
+    }
+    EXPECT_GT(edges, 20);
+    EXPECT_GT(checked, 2000);
+    EXPECT_EQ(outside, 0) << "of " << checked;
+}
 
 } // namespace
 } // namespace penumbra::shadow
