@@ -53,14 +53,19 @@ struct LightFrame {
     float theta = 0.0f;
 };
 
+// Two unit directions square to unit w and to each other, from the fixed reference direction.
+void across(glm::vec3 w, glm::vec3& t1, glm::vec3& t2) {
+    const glm::vec3 ref = std::abs(w.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    t1 = glm::normalize(ref - glm::dot(ref, w) * w);
+    t2 = glm::cross(w, t1);
+}
+
 bool light_frame(glm::vec3 p, const ShadowLight& light, LightFrame& f) {
     const glm::vec3 rel = light.centre - p;
     f.distance = glm::length(rel);
     if (!(f.distance > light.radius * 1.000001f) || light.radius <= 0.0f) return false;
     f.w = rel / f.distance;
-    const glm::vec3 ref = std::abs(f.w.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
-    f.t1 = glm::normalize(ref - glm::dot(ref, f.w) * f.w);
-    f.t2 = glm::cross(f.w, f.t1);
+    across(f.w, f.t1, f.t2);
     const float s = light.radius / f.distance;
     f.theta = std::asin(s);
     f.tan_theta = s / std::sqrt(1.0f - s * s);
@@ -443,8 +448,8 @@ bool through_light_hull(const GpuExactEdge& e, const ShadowLight& light, glm::ve
         theta = std::max(theta, std::acos(std::min(cos_ab, 1.0f)));
     }
     if (!(theta < 1.396f)) return false; // 80 degrees: wider, the pyramid is no tighter
-    const glm::vec3 ref = std::abs(u.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
-    const glm::vec3 t1 = glm::normalize(ref - glm::dot(ref, u) * u), t2 = glm::cross(u, t1);
+    glm::vec3 t1, t2;
+    across(u, t1, t2);
     box_hull(lo - margin, hi + margin, hull);
     const glm::vec3 sides[4] = {t1, -t1, t2, -t2};
     for (int k = 0; k < 4; ++k) {
