@@ -4,16 +4,20 @@
 // and zero-area triangles, edges along light rays and lights inside or touching casters come
 // up constantly; an escape code also allows raw float bits (NaN and inf must be rejected by
 // build_adjacency as data errors). For every light, the whole pipeline runs (build_shadow_frame:
-// planes, facing, silhouettes, loops, wedges, hulls) and then:
+// planes, facing, silhouettes, loops, wedges, hulls, the exact method's potential silhouette
+// edges and their hulls) and then:
 //   - the fast silhouette equals the reference one (as a sorted multiset),
 //   - every CPU and GPU wedge plane and every hull vertex is finite,
 //   - LI at a few points in and around the scene is finite before clamping and in [0, 1] after,
-//     through point_visibility and through the GPU's per-pixel form from near the light.
+//     through point_visibility and through the GPU's per-pixel form from near the light,
+//   - every exact edge and hull vertex is finite, every region box finite, empty or flagged
+//     unbounded, every hull index in range, and the exact model's V at the same points in [0, 1].
 // Any violation is __builtin_trap(); a contract violation aborts (both count as crashes).
 #include "fuzz_common.hpp"
 
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/shadow/adjacency.hpp"
+#include "penumbra/shadow/exact.hpp"
 #include "penumbra/shadow/frame.hpp"
 #include "penumbra/shadow/li_eval.hpp"
 #include "penumbra/shadow/silhouette.hpp"
@@ -118,6 +122,7 @@ Case decode(const uint8_t* data, size_t size) {
     w.build_hulls = (flags & 0x08) == 0;
     w.clip_hulls = (flags & 0x10) == 0;
     c.options.reference_silhouettes = (flags & 0x20) != 0;
+    c.options.build_exact = true;
     c.falloff = (flags & 0x40) != 0;
 
     size_t vertex_count = 3 + (counts & 0x07);       // 3 .. 10
@@ -171,6 +176,30 @@ void check_light(const LightShadow& out, std::span<const ShadowCaster> casters,
     for (uint32_t i : w.hull_indices)
         require(i < w.hull_vertices.size());
 
+    const CasterShadow& cs = out.casters[0];
+    for (const GpuExactEdge& e : cs.exact_edges)
+        for (glm::vec4 v : {e.a, e.b, e.plane_fwd, e.plane_back})
+            require(finite4(v));
+    const ExactHulls& xh = cs.exact_hulls;
+    for (const GpuWedgeVertex& v : xh.vertices)
+        require(finite4(v.position) && v.wedge < cs.exact_edges.size());
+    for (const auto* list : {&xh.far_indices, &xh.near_indices}) {
+        require(list->size() % 3 == 0);
+        for (uint32_t i : *list)
+            require(i < xh.vertices.size());
+    }
+    require(xh.boxes.size() == 2 * cs.exact_edges.size());
+    for (size_t e = 0; e < cs.exact_edges.size(); ++e) {
+        // Flagged unbounded (w = 1), empty (min > max, infinities allowed) or finite.
+        const glm::vec4 lo = xh.boxes[2 * e], hi = xh.boxes[2 * e + 1];
+        if (lo.w != 0.0f) continue;
+        require(!glm::any(glm::isnan(lo)) && !glm::any(glm::isnan(hi)));
+        if (glm::all(glm::lessThanEqual(glm::vec3(lo), glm::vec3(hi))))
+            require(finite4(lo) && finite4(hi));
+    }
+    for (uint32_t e : xh.unbounded)
+        require(e < cs.exact_edges.size());
+
     const std::vector<GpuWedge>& g = w.gpu_wedges;
     glm::vec3 eye = out.light.centre + glm::vec3(0.0f, 0.0f, 0.01f);
     for (glm::vec3 p : c.probes) {
@@ -190,6 +219,8 @@ void check_light(const LightShadow& out, std::span<const ShadowCaster> casters,
         require(vis >= 0.0f && vis <= 1.0f);
         float pixel = li::segment_visibility(g.data(), uint32_t(g.size()), 1.0f, eye, p, c.falloff);
         require(pixel >= 0.0f && pixel <= 1.0f);
+        const float exact = exact_visibility(p, out.light, cs.exact_edges, 0);
+        require(exact >= 0.0f && exact <= 1.0f);
     }
 }
 

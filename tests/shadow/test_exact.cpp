@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace penumbra::shadow {
@@ -191,6 +192,33 @@ TEST(ExactClosedForm, SegmentFractionMatchesIntegration) {
                 << "theta " << theta << " delta " << delta;
         }
     EXPECT_DOUBLE_EQ(exact_segment_fraction(0.4, 0.3), 0.0);
+}
+
+// Tiny lights (a cap 1e-12 rad wide: 1 - cos rounds to 0) get the flat disk's segment, finite
+// and continuous where the formulas meet; the model stays in [0, 1] (a fuzzer case: a light of
+// radius 5e-12 at 1.25e6).
+TEST(ExactClosedForm, TinyLightsStayFiniteAndContinuous) {
+    for (double theta : {1e-12, 1e-6, 1e-3, 0.5 * kExactPlanarTheta})
+        for (double x : {0.0, 0.2, 0.5, 0.9, 0.999}) {
+            const double f = exact_segment_fraction(std::atan(x * std::tan(theta)), theta);
+            EXPECT_NEAR(f, (std::acos(x) - x * std::sqrt(1.0 - x * x)) / std::numbers::pi, 1e-9)
+                << theta << " " << x;
+        }
+    for (double x : {0.0, 0.3, 0.7, 0.95}) {
+        const double below = kExactPlanarTheta * (1.0 - 1e-9), above = kExactPlanarTheta;
+        EXPECT_NEAR(exact_segment_fraction(std::atan(x * std::tan(below)), below),
+                    exact_segment_fraction(std::atan(x * std::tan(above)), above), 1e-4)
+            << x;
+    }
+    const ShadowLight light{{1.8e-12f, -1e6f, 7e-12f}, 5.46e-12f};
+    GpuExactEdge e;
+    e.a = glm::vec4(-1e3f, 0.0f, -1.0f, 1.0f), e.b = glm::vec4(1e3f, 0.0f, -1.0f, 1.0f);
+    e.plane_fwd = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);  // z = -1: faces +z
+    e.plane_back = glm::vec4(0.0f, 0.0f, 0.0f, 0.0f); // open edge
+    for (float z : {-1.0f, -0.999f, -1.001f, 0.0f}) {
+        const float v = exact_visibility(glm::vec3(0.0f, 2.5e5f, z), light, {&e, 1}, 0);
+        EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << z << " " << v;
+    }
 }
 
 TEST(ExactClosedForm, StraightEdgeMatchesTheCircularSegment) {

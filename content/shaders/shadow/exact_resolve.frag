@@ -44,8 +44,13 @@ ProjectedEdge only;
 
 // exact_segment_fraction: the cone's solid angle beyond a plane at angle delta off its axis.
 float segment_fraction(float delta, float theta) {
-    if (delta >= theta) return 0.0;
-    float cap = 2.0 * 3.14159265 * (1.0 - cos(theta));
+    if (!(delta < theta)) return 0.0;
+    if (theta < 0.01) { // the flat disk's segment: as exact_segment_fraction (kExactPlanarTheta)
+        float x = clamp(tan(delta) / tan(theta), 0.0, 1.0);
+        return clamp((acos(x) - x * sqrt(1.0 - x * x)) / 3.14159265, 0.0, 0.5);
+    }
+    float s = sin(0.5 * theta);
+    float cap = 4.0 * 3.14159265 * s * s; // 2 pi (1 - cos theta)
     float seg = 2.0 * (acos(clamp(sin(delta) / sin(theta), -1.0, 1.0)) -
                        cos(theta) * acos(clamp(tan(delta) / tan(theta), -1.0, 1.0)));
     return clamp(seg / cap, 0.0, 0.5);

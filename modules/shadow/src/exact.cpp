@@ -184,8 +184,15 @@ glm::vec2 exact_disk_sample(int k, int n) {
 }
 
 double exact_segment_fraction(double delta, double theta) {
-    if (delta >= theta) return 0.0;
-    const double cap = 2.0 * std::numbers::pi * (1.0 - std::cos(theta));
+    if (!(delta < theta)) return 0.0;
+    if (theta < kExactPlanarTheta) {
+        // The flat disk's segment, to O(theta^2): the cap formula below is a difference of
+        // nearly equal terms there, and 1 - cos(theta) rounds to 0 (a NaN for tiny lights).
+        const double x = std::clamp(std::tan(delta) / std::tan(theta), 0.0, 1.0);
+        return std::clamp((std::acos(x) - x * std::sqrt(1.0 - x * x)) / std::numbers::pi, 0.0, 0.5);
+    }
+    const double s = std::sin(0.5 * theta);
+    const double cap = 4.0 * std::numbers::pi * s * s; // 2 pi (1 - cos theta)
     const double seg =
         2.0 *
         (std::acos(std::clamp(std::sin(delta) / std::sin(theta), -1.0, 1.0)) -

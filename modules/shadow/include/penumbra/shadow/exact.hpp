@@ -65,12 +65,14 @@ void potential_silhouette_edges(const MeshAdjacency& adjacency,
                                 const ShadowLight& light, std::vector<GpuExactEdge>& out);
 
 // Sample k of n in the unit disk: equal-area Fibonacci spiral (radius sqrt((k + 0.5) / n), angle
-// k times the golden angle). The GLSL pass reads the same values from a uniform array.
+// k times the golden angle). The GLSL resolve has the same values compiled in as constants.
 glm::vec2 exact_disk_sample(int k, int n);
 
 // For a cone of half-angle `theta` and a plane through its apex at angular distance `delta` from
 // the axis (delta >= 0): the fraction of the cone's solid angle beyond the plane, away from the
-// axis. 0.5 at delta = 0, 0 at delta >= theta.
+// axis. 0.5 at delta = 0, 0 at delta >= theta. Below kExactPlanarTheta (the GLSL port too) the
+// flat disk's segment, which the cone's is to O(theta^2).
+inline constexpr double kExactPlanarTheta = 0.01;
 double exact_segment_fraction(double delta, double theta);
 
 struct ExactOptions {
