@@ -468,6 +468,14 @@ bool through_light_hull(const GpuExactEdge& e, const ShadowLight& light, glm::ve
     return hull.triangle_count > 0;
 }
 
+// Grows [lo, hi] by the hull's (finite) vertices.
+void grow_box(const WedgeHull& hull, glm::vec3& lo, glm::vec3& hi) {
+    for (uint32_t v = 0; v < hull.vertex_count; ++v) {
+        lo = glm::min(lo, glm::vec3(hull.vertices[v]));
+        hi = glm::max(hi, glm::vec3(hull.vertices[v]));
+    }
+}
+
 void append_hull(const WedgeHull& hull, uint32_t edge, std::vector<GpuWedgeVertex>& vertices,
                  std::vector<uint32_t>& indices) {
     const uint32_t base = uint32_t(vertices.size());
@@ -502,10 +510,7 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
                 append_hull(hull, uint32_t(i), out.vertices,
                             near ? out.near_indices : out.far_indices);
                 glm::vec3 box_lo(INFINITY), box_hi(-INFINITY);
-                for (uint32_t v = 0; v < hull.vertex_count; ++v) {
-                    box_lo = glm::min(box_lo, glm::vec3(hull.vertices[v]));
-                    box_hi = glm::max(box_hi, glm::vec3(hull.vertices[v]));
-                }
+                grow_box(hull, box_lo, box_hi);
                 out.boxes.insert(out.boxes.end(),
                                  {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
                 continue;
@@ -544,10 +549,7 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
             }
             if (empty || piece.triangle_count == 0) continue;
             append_hull(piece, uint32_t(i), out.vertices, idx);
-            for (uint32_t v = 0; v < piece.vertex_count; ++v) {
-                box_lo = glm::min(box_lo, glm::vec3(piece.vertices[v]));
-                box_hi = glm::max(box_hi, glm::vec3(piece.vertices[v]));
-            }
+            grow_box(piece, box_lo, box_hi);
         }
         out.boxes.insert(out.boxes.end(), {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
     }
