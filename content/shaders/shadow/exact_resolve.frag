@@ -115,7 +115,7 @@ void lift_all() { // every counter + 1
 // every sample is lifted until none is (exact.cpp: exact_visibility).
 float visibility(int h, LightFrame f) {
     if (crossing == 0) return h <= 0 ? 1.0 : 0.0;
-    for (int once = u_closed_form && crossing == 1 && only.full ? 1 : 0; once > 0; --once) {
+    if (u_closed_form && crossing == 1 && only.full) {
         float frac = segment_fraction(atan(only.line_distance * f.tan_theta), asin(f.sin_theta));
         int low = min(h, h + only.delta);
         int hh = low < 0 ? h - low : h;
@@ -125,10 +125,7 @@ float visibility(int h, LightFrame f) {
         lift_all();
     float lit = 0.0, total = 0.0;
     float tt = f.tan_theta * f.tan_theta;
-    // A lane-dependent bound: lanes with nothing to count skip the loop (masked lanes still run
-    // straight-line code on llvmpipe; loops end when every lane is done).
-    int words = crossing > 0 ? EXACT_WORDS : 0;
-    for (int wi = 0; wi < words; ++wi) {
+    for (int wi = 0; wi < EXACT_WORDS; ++wi) {
         uint zero = ~(c0[wi] | c1[wi] | c2[wi] | c3[wi]);
         for (int j = 0; j < 32; ++j) {
             vec2 g = pattern[32 * wi + j];
@@ -153,8 +150,7 @@ void main() {
     float v = v0;
     LightFrame f;
     vec3 p = exact_point(window_to_world(), gl_FragCoord.xy, depth);
-    for (int once = 1; once > 0; --once) { // `break` leaves V to the hard count
-        if (!light_frame(p, u_light, f)) break;
+    if (light_frame(p, u_light, f)) { // else V is the hard count's
         for (int i = 0; i < EXACT_WORDS; ++i) {
             c0[i] = (h & 1) != 0 ? ~0u : 0u;
             c1[i] = (h & 2) != 0 ? ~0u : 0u;
