@@ -50,18 +50,22 @@ struct ProjectedEdge {
 };
 
 // One entry of a pixel's list: the edge as projected there, so the resolve need not fetch and
-// project it again.
+// project it again. Five words, since llvmpipe stores and loads them one lane and word at a
+// time: `link` holds the next node in its low 31 bits (kExactEnd ends the list) and in bit 31
+// the sign of k (the facing); o and `full` follow from x0 and x1, as exact_project made them.
+const uint kExactEnd = 0x7fffffffu;
 struct ExactNode {
-    vec4 x;    // x0, x1
-    uint next; // ~0u ends the list
-    int delta;
-    uint full;
-    uint pad;
+    vec4 x; // x0, x1
+    uint link;
 };
 
 ExactNode exact_node(ProjectedEdge q, uint next) {
-    return ExactNode(vec4(q.x0, q.x1), next, q.delta, q.full ? 1u : 0u, 0u);
+    // delta = -k o, so k < 0 exactly where delta and o have the same sign.
+    bool k_negative = (q.delta > 0) == (q.o > 0.0);
+    return ExactNode(vec4(q.x0, q.x1), (next & kExactEnd) | (k_negative ? 0x80000000u : 0u));
 }
+
+uint exact_next(ExactNode n) { return n.link & kExactEnd; }
 
 ProjectedEdge exact_unpack(ExactNode n) {
     ProjectedEdge q;
@@ -69,8 +73,9 @@ ProjectedEdge exact_unpack(ExactNode n) {
     q.x1 = n.x.zw;
     float c = cross2(q.x0, q.x1);
     q.o = c > 0.0 ? 1.0 : -1.0;
-    q.delta = n.delta;
-    q.full = n.full != 0u;
+    int k = (n.link & 0x80000000u) != 0u ? -1 : 1;
+    q.delta = -k * int(q.o);
+    q.full = dot(q.x0, q.x0) > 1.0 && dot(q.x1, q.x1) > 1.0;
     q.line_distance = abs(c) / length(q.x1 - q.x0);
     return q;
 }

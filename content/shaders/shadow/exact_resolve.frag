@@ -157,8 +157,11 @@ void main() {
             c2[i] = (h & 4) != 0 ? ~0u : 0u;
             c3[i] = (h & 8) != 0 ? ~0u : 0u;
         }
-        for (uint n = head; n != ~0u && n < capacity; n = nodes[n].next)
-            count_projected(exact_unpack(nodes[n]));
+        for (uint n = head & kExactEnd; n != kExactEnd && n < capacity;) {
+            ExactNode node = nodes[n];
+            count_projected(exact_unpack(node));
+            n = exact_next(node);
+        }
         for (uint i = 0u; i < u_unbounded_count; ++i)
             count_edge(edges[u_edge_first + unbounded[u_unbounded_first + i]], p, f);
         v = visibility(h, f);

@@ -43,9 +43,10 @@ std::string pattern_define(int n) {
 }
 
 // The list store as the shaders lay it out (std430): count and capacity, padded to the
-// nodes' 16-byte alignment, then ExactNode (x0, x1, next, delta, full, pad) each.
+// nodes' 16-byte alignment, then ExactNode (x0, x1, link; 20 bytes, a 32-byte stride) each.
 constexpr size_t kNodesHeader = 16;
 constexpr size_t kNodeBytes = 32;
+constexpr uint32_t kMaxNodes = 0x7ffffffe; // a link holds a node's index in 31 bits
 
 } // namespace
 
@@ -285,7 +286,8 @@ void ExactLiPass::check_list_overflow() {
                   "exact: {} list entries for a store of {}: the last frame lost edges; "
                   "growing the store",
                   peak, node_capacity_);
-        node_capacity_ = peak + peak / 4; // ensure_targets makes the bigger store
+        // ensure_targets makes the bigger store
+        node_capacity_ = uint32_t(std::min<uint64_t>(uint64_t(peak) + peak / 4, kMaxNodes));
     }
 }
 
