@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -434,6 +435,61 @@ TEST(ShadowHullClip, BoxHullsCutByPlanesKeepEveryPointOnTheInnerSide) {
         }
     }
     EXPECT_GT(cut_twice, 50);
+}
+
+// append_quad_in_box (the exact method's hard count): a segment inside the box crosses the cut
+// quad exactly where it crosses the whole one, and the cut keeps the quad's winding.
+TEST(ShadowQuadClip, SegmentsInsideTheBoxCrossTheCutQuadAsTheWholeOne) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    auto point = [&](float r) { return glm::vec3(u(rng), u(rng), u(rng)) * r; };
+    const glm::vec3 lo(-2.0f, -1.0f, -1.5f), hi(2.0f, 1.5f, 1.0f);
+    size_t crossings = 0, cut = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const glm::vec3 a = point(3.0f), b = point(3.0f), c = point(5.0f);
+        const std::array<glm::vec4, 4> quad{glm::vec4(b, 1), glm::vec4(a, 1), glm::vec4(a - c, 0),
+                                            glm::vec4(b - c, 0)};
+        std::vector<glm::vec4> tris;
+        const uint32_t n = append_quad_in_box(quad, lo, hi, tris);
+        ASSERT_EQ(n, tris.size());
+        ASSERT_EQ(n % 3, 0u);
+        cut += n != 6;
+        const dvec3 normal = glm::cross(dvec3(a - b), dvec3(a - c));
+        for (size_t t = 0; t < tris.size(); t += 3) {
+            for (int k = 0; k < 3; ++k)
+                ASSERT_EQ(tris[t + k].w, 1.0f);
+            const dvec3 tn = glm::cross(dvec3(tris[t + 1] - tris[t]), dvec3(tris[t + 2] - tris[t]));
+            EXPECT_GE(glm::dot(tn, normal), -1e-6 * glm::length(tn) * glm::length(normal))
+                << "winding flipped, trial " << trial;
+        }
+        const glm::vec4 whole[2][3] = {{quad[0], quad[1], quad[2]}, {quad[0], quad[2], quad[3]}};
+        for (int s = 0; s < 200; ++s) {
+            const glm::vec3 e = lo + (hi - lo) * (0.5f * point(1.0f) + 0.5f);
+            const glm::vec3 p = lo + (hi - lo) * (0.5f * point(1.0f) + 0.5f);
+            int before = 0, after = 0;
+            for (const auto& x : whole)
+                before += segment_hits(x, dvec3(e), dvec3(p));
+            for (size_t t = 0; t < tris.size(); t += 3)
+                after += segment_hits(&tris[t], dvec3(e), dvec3(p));
+            EXPECT_EQ(before, after) << "trial " << trial << " segment " << s;
+            crossings += before;
+        }
+    }
+    EXPECT_GT(crossings, 2000u);
+    EXPECT_GT(cut, 200u); // most quads reach past the box (a cut 4-gon also makes 6)
+}
+
+TEST(ShadowQuadClip, EmptyBoxesKeepTheQuadAndQuadsOutsideLeaveNothing) {
+    const std::array<glm::vec4, 4> quad{glm::vec4(1, 0, 5, 1), glm::vec4(0, 0, 5, 1),
+                                        glm::vec4(0, 0, 1, 0), glm::vec4(1, 0, 1, 0)};
+    std::vector<glm::vec4> out;
+    EXPECT_EQ(append_quad_in_box(quad, glm::vec3(1), glm::vec3(-1), out), 6u);
+    EXPECT_EQ(out[2], quad[2]);
+    EXPECT_EQ(out[5], quad[3]);
+    out.clear();
+    // The quad starts at z = 5 and runs up: nothing of it in [-1, 1]^3.
+    EXPECT_EQ(append_quad_in_box(quad, glm::vec3(-1), glm::vec3(1), out), 0u);
+    EXPECT_TRUE(out.empty());
 }
 
 } // namespace

@@ -141,6 +141,8 @@ int main(int argc, char** argv) {
     cli.add_flag("--li-gate", opt.li_gate,
                  "LI pass: the wedge shader only where a hull can hold the scene point (implies "
                  "--li-split)");
+    cli.add_flag("--exact-whole-quads", opt.exact_whole_quads,
+                 "exact: count the hard part with the quads whole, not cut to the receivers' box");
     cli.add_flag("--li-half", opt.li_half,
                  "the visibility pass at half resolution, upsampled by nearest depth (any method)");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");

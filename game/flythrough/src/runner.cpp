@@ -61,6 +61,7 @@ RunSpec base_spec(const Options& opt) {
     s.falloff = opt.falloff;
     s.wedge_pass = {.split_hard = opt.li_split || opt.li_gate, .gate = opt.li_gate};
     s.li_half = opt.li_half;
+    s.exact_clip_quads = !opt.exact_whole_quads;
     s.debug_wedges = opt.debug_wedges;
     s.debug_li = opt.debug_li;
     return s;

@@ -138,8 +138,9 @@ Result<RunResult> Session::run(const RunSpec& spec) {
     frame.li().mode = spec.li_per_light ? shadow::LiMode::PerLight : shadow::LiMode::Mix;
     if (!spec.dump_li.empty()) frame.li().mode = shadow::LiMode::Both;
     // lit_li: with method none, --dump-li still fills every LI layer with 255 ("fully lit").
-    if (auto s = frame.set_method(spec.method,
-                                  {.wedge_pass = spec.wedge_pass, .lit_li = !spec.dump_li.empty()});
+    if (auto s = frame.set_method(spec.method, {.wedge_pass = spec.wedge_pass,
+                                                .exact_clip_quads = spec.exact_clip_quads,
+                                                .lit_li = !spec.dump_li.empty()});
         !s)
         return s.error(); // before loading the scene
     SceneOverrides ov{spec.light_count, spec.light_radius};

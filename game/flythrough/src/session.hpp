@@ -38,6 +38,7 @@ struct RunSpec {
     bool li_per_light = false; // LI mode: per-light layers instead of the 255/n mix
     bool falloff = false;
     shadow::WedgePassOptions wedge_pass; // the LI pass's fill switches
+    bool exact_clip_quads = true;        // MethodOptions::exact_clip_quads
     bool li_half = false;                // RendererOptions::half_res_visibility
     bool debug_wedges = false, debug_li = false;
     bool thumbnails = true;

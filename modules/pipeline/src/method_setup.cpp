@@ -52,6 +52,7 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
     // exact counts its hard part with the edge wedges' quads: it builds wedges too.
     build.build_wedges = method.kind == MethodKind::Wedges || method.kind == MethodKind::Exact;
     build.build_exact = method.kind == MethodKind::Exact;
+    build.clip_quads = method.kind == MethodKind::Exact && options.exact_clip_quads;
     build.build_volumes = method.kind == MethodKind::Hard;
     switch (method.kind) {
     case MethodKind::Wedges:

@@ -4,11 +4,13 @@
 #include "penumbra/core/check.hpp"
 #include "penumbra/core/clock.hpp"
 #include "penumbra/shadow/enclosure.hpp"
+#include "penumbra/shadow/hull.hpp"
 #include "penumbra/shadow/li_eval.hpp"
 #include "penumbra/shadow/point_volume.hpp"
 #include "penumbra/shadow/visibility.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace penumbra::shadow {
 
@@ -47,16 +49,22 @@ void reset_frame(FrameShadows& f, glm::vec3 eye) {
 
 // The quad of an edge wedge a -> b seen from light c: (b, a, a∞, b∞), the winding
 // append_shadow_volume gives its side quads (counter-clockwise from outside).
-void append_quad(const Wedge& w, glm::vec3 c, std::vector<glm::vec4>& out) {
+void append_quad(const Wedge& w, glm::vec3 c, bool clip, const FrameShadows& f,
+                 std::vector<glm::vec4>& out) {
     const glm::vec4 a(w.a, 1.0f), b(w.b, 1.0f);
     const glm::vec4 a_far(w.a - c, 0.0f), b_far(w.b - c, 0.0f);
-    out.insert(out.end(), {b, a, a_far, b, a_far, b_far});
+    if (clip) {
+        const std::array<glm::vec4, 4> quad{b, a, a_far, b_far};
+        append_quad_in_box(quad, f.receivers_min, f.receivers_max, out);
+    } else {
+        out.insert(out.end(), {b, a, a_far, b, a_far, b_far});
+    }
 }
 
 // Appends one light's GPU wedges, volumes, quads and silhouette lines; sums its stats into
 // `range`.
-void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRange& range,
-                        ShadowTimings& t) {
+void merge_light_wedges(const LightShadow& light, bool clip_quads, FrameShadows& f,
+                        LightShadowRange& range, ShadowTimings& t) {
     range.wedge_first = uint32_t(f.wedges.size());
     range.volume_first = uint32_t(f.volume_vertices.size());
     range.quad_first = uint32_t(f.quad_vertices.size());
@@ -74,7 +82,7 @@ void merge_light_wedges(const LightShadow& light, FrameShadows& f, LightShadowRa
         for (const Wedge& wd : cs.wedges.wedges)
             if (wd.kind == WedgeKind::Edge) {
                 f.silhouette_lines.insert(f.silhouette_lines.end(), {wd.a, wd.b});
-                append_quad(wd, light.light.centre, f.quad_vertices);
+                append_quad(wd, light.light.centre, clip_quads, f, f.quad_vertices);
             }
     }
     range.quad_count = uint32_t(f.quad_vertices.size()) - range.quad_first;
@@ -158,13 +166,13 @@ void merge_light_hulls(const LightShadow& light, const ShadowView& view, ShadowF
     }
 }
 
-void merge_frame(const ShadowView& view, ShadowFrame& frame) {
+void merge_frame(const ShadowView& view, bool clip_quads, ShadowFrame& frame) {
     Stopwatch sw;
     ShadowTimings& t = frame.timings;
     for (const LightShadow& light : frame.lights) {
         LightShadowRange range;
         range.light = light.light;
-        merge_light_wedges(light, frame.merged, range, t);
+        merge_light_wedges(light, clip_quads, frame.merged, range, t);
         merge_exact_hulls(light, frame, range);
         merge_light_hulls(light, view, frame, range);
         t.silhouette_edges += range.silhouette_edges;
@@ -275,7 +283,7 @@ void build_shadow_frame(JobSystem& jobs, std::span<const ShadowCaster> casters,
                 run_pair(l * nc + c);
         });
     }
-    merge_frame(view, frame);
+    merge_frame(view, settings.clip_quads, frame);
     t.wall_ms = wall.elapsed_ms();
 }
 

@@ -330,6 +330,62 @@ void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull) {
         }
 }
 
+namespace {
+
+// Where the segment a-b crosses a plane (sides sa, sb of opposite signs), computed from the same
+// end whichever way round it comes: neighbouring quads share an edge in opposite directions, and
+// their cut points must agree bit for bit, or the raster leaves cracks or double-counts there.
+glm::vec4 cut_point(glm::vec4 a, float sa, glm::vec4 b, float sb) {
+    const bool swap = a.x != b.x   ? a.x > b.x
+                      : a.y != b.y ? a.y > b.y
+                      : a.z != b.z ? a.z > b.z
+                                   : a.w > b.w;
+    if (swap) std::swap(a, b), std::swap(sa, sb);
+    return a + (sa / (sa - sb)) * (b - a);
+}
+
+} // namespace
+
+uint32_t append_quad_in_box(std::span<const glm::vec4, 4> quad, glm::vec3 lo, glm::vec3 hi,
+                            std::vector<glm::vec4>& out) {
+    const size_t first = out.size();
+    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) {
+        out.insert(out.end(), {quad[0], quad[1], quad[2], quad[0], quad[2], quad[3]});
+        return 6;
+    }
+    const float m = box_margin(lo, hi);
+    lo -= glm::vec3(m), hi += glm::vec3(m);
+    // Sutherland-Hodgman in homogeneous coordinates: a plane's side is linear in (x, w), so
+    // points at infinity cut like any other. A convex 4-gon cut by 6 planes has at most 10.
+    std::array<glm::vec4, 10> poly, next;
+    uint32_t n = 4;
+    std::copy(quad.begin(), quad.end(), poly.begin());
+    for (int axis = 0; axis < 3 && n >= 3; ++axis)
+        for (int side = 0; side < 2 && n >= 3; ++side) {
+            // inside where s <= 0: x - hi w <= 0, or lo w - x <= 0
+            auto s = [&](const glm::vec4& v) {
+                return side ? v[axis] - hi[axis] * v.w : lo[axis] * v.w - v[axis];
+            };
+            uint32_t k = 0;
+            for (uint32_t i = 0; i < n; ++i) {
+                const glm::vec4 &a = poly[i], &b = poly[(i + 1) % n];
+                const float sa = s(a), sb = s(b);
+                if (sa <= 0.0f) next[k++] = a;
+                if ((sa <= 0.0f) != (sb <= 0.0f) && k < next.size())
+                    next[k++] = cut_point(a, sa, b, sb);
+                if (k == next.size()) break;
+            }
+            poly = next;
+            n = k;
+        }
+    if (n < 3) return 0;
+    for (uint32_t i = 0; i < n; ++i)
+        poly[i] = poly[i].w > 0.0f ? glm::vec4(glm::vec3(poly[i]) / poly[i].w, 1.0f) : poly[i];
+    for (uint32_t i = 1; i + 1 < n; ++i)
+        out.insert(out.end(), {poly[0], poly[i], poly[i + 1]});
+    return uint32_t(out.size() - first);
+}
+
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
     PolyHull p;
     return to_polygons(hull, p) && clip_polygons(p, plane) && to_triangles(p, hull);

@@ -43,6 +43,10 @@ struct BuildSettings {
     bool build_wedges = true;   // penumbra wedges (the product)
     bool build_volumes = false; // hard stencil shadow volumes from each light's centre
     bool build_exact = false;   // potential silhouette edges for the exact method (exact.hpp)
+    // The quads cut to the receivers' box (append_quad_in_box): the same z-pass counts, less
+    // fill. The exact method's hard count is raster only; the wedges' split_hard needs the
+    // quads whole, since its shader's analytic crossing must agree with their coverage.
+    bool clip_quads = false;
     // The plain silhouette pass (loops and a map) instead of the fast one: same result, slower.
     bool reference_silhouettes = false;
     bool parallel = true; // jobs on the job system; off: inline on the calling thread
@@ -138,7 +142,8 @@ struct FrameShadows {
     std::vector<glm::vec4> volume_vertices;
     // Every edge wedge's hard shadow-volume quad (its edge extruded away from the light to
     // infinity, w = 0), two triangles wound counter-clockwise seen from outside the volume: the
-    // LI pass can count the hard part by rasterizing them (WedgePassOptions::split_hard).
+    // LI pass can count the hard part by rasterizing them (WedgePassOptions::split_hard). With
+    // BuildSettings::clip_quads, cut to the receivers' box and fanned (any count of vertices).
     std::vector<glm::vec4> quad_vertices;
     std::vector<glm::vec3> silhouette_lines;    // 2 points per silhouette edge (debug view)
     std::vector<GpuExactEdge> exact_edges;      // every light's potential silhouette edges

@@ -10,6 +10,8 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 namespace penumbra::shadow {
 
@@ -52,5 +54,13 @@ bool hull_clip_plane(const WedgeHull& hull, glm::vec3 lo, glm::vec3 hi, glm::vec
 // not fit the polygon form's limits is skipped (a valid, larger bound). False, and the hull
 // unchanged, when it could not be made finite or its cut form would not fit WedgeHull.
 bool clip_hull_to_box(WedgeHull& hull, glm::vec3 lo, glm::vec3 hi);
+
+// Appends the convex polygon `quad` (homogeneous points, w = 0 at infinity, w >= 0) cut to the
+// box [lo, hi] expanded by clip_hull_to_box's margin, as a fan of triangles in the polygon's
+// winding (finite points, w = 1). A z-pass count from an eye inside the box to a point inside it
+// crosses the cut quads exactly where it crosses the whole ones: such a segment never leaves the
+// box. An empty box appends the quad whole. Returns the vertices appended (0: wholly outside).
+uint32_t append_quad_in_box(std::span<const glm::vec4, 4> quad, glm::vec3 lo, glm::vec3 hi,
+                            std::vector<glm::vec4>& out);
 
 } // namespace penumbra::shadow
