@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -280,7 +281,11 @@ TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
 // (pieces share none); slivers' planes are left out (they mean nothing).
 struct Piece {
     uint32_t edge;
+    uint32_t facing; // GpuWedgeVertex::facing: the k it is for (kAnyFacing: either)
     std::vector<glm::dvec4> planes;
+    bool counts(int k) const {
+        return facing == kAnyFacing || (k > 0 ? facing == kFacingPlus : facing == kFacingMinus);
+    }
     bool holds(glm::vec3 p, double tolerance) const {
         for (const glm::dvec4& pl : planes)
             if (glm::dot(glm::dvec3(pl), glm::dvec3(p)) + pl.w > tolerance) return false;
@@ -288,24 +293,29 @@ struct Piece {
     }
 };
 
+// The model's k at p (exact.cpp: a triangle faces away only beyond kBehindEpsilon of the
+// light's distance behind its plane).
+int edge_k(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 p) {
+    const float eps = -1e-5f * glm::length(light.centre - p);
+    return int(glm::dot(glm::vec3(e.plane_fwd), p) + e.plane_fwd.w < eps) -
+           int(glm::dot(glm::vec3(e.plane_back), p) + e.plane_back.w < eps);
+}
+
 std::vector<Piece> hull_pieces(const ExactHulls& hulls, glm::vec3 lo, glm::vec3 hi) {
+    // An edge has at most one piece per facing (its two dihedral pieces, or one whole).
     std::vector<Piece> pieces;
-    std::vector<int> piece_of(hulls.vertices.size(), -1);
+    std::map<std::pair<uint32_t, uint32_t>, size_t> piece_of;
     for (const auto* list : {&hulls.far_indices, &hulls.near_indices})
         for (size_t t = 0; t + 2 < list->size(); t += 3) {
-            const uint32_t i0 = (*list)[t], i1 = (*list)[t + 1], i2 = (*list)[t + 2];
-            int& id = piece_of[i0];
-            if (id < 0) {
-                id = int(pieces.size());
-                pieces.push_back({hulls.vertices[i0].wedge, {}});
-            }
-            piece_of[i1] = piece_of[i2] = id;
-            const glm::dvec3 a(hulls.vertices[i0].position), b(hulls.vertices[i1].position),
-                c(hulls.vertices[i2].position);
+            const GpuWedgeVertex& v0 = hulls.vertices[(*list)[t]];
+            auto [it, fresh] = piece_of.try_emplace({v0.wedge, v0.facing}, pieces.size());
+            if (fresh) pieces.push_back({v0.wedge, v0.facing, {}});
+            const glm::dvec3 a(v0.position), b(hulls.vertices[(*list)[t + 1]].position),
+                c(hulls.vertices[(*list)[t + 2]].position);
             const glm::dvec3 n = glm::cross(b - a, c - a);
             const double len = glm::length(n), extent = glm::length(glm::dvec3(hi - lo));
             if (len < 1e-6 * extent * extent) continue;
-            pieces[size_t(id)].planes.push_back(glm::dvec4(n / len, -glm::dot(n / len, a)));
+            pieces[it->second].planes.push_back(glm::dvec4(n / len, -glm::dot(n / len, a)));
         }
     return pieces;
 }
@@ -332,20 +342,89 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
         through_light += !unbounded[e] && !exact_influence_wedge(glm::vec3(s.edges[e].a),
                                                                  glm::vec3(s.edges[e].b), light, w);
     EXPECT_GT(through_light, 20); // 44 and 64 of about 430
-    int checked = 0, outside = 0;
+    int checked = 0, outside = 0, twice = 0;
     const ExactOptions o{.samples = 64, .closed_form = false};
     for (glm::vec3 p : probe_points(2.9f, 16, 3))
         for (size_t e = 0; e < s.edges.size(); ++e) {
             if (unbounded[e] || exact_visibility(p, light, {&s.edges[e], 1}, 0, o) == 1.0f)
                 continue;
             ++checked;
-            bool inside = false;
+            // Exactly one piece counts p for this edge: the one of p's k (a ray may cross both
+            // dihedral pieces before p; the list pass keeps the fragment of p's own).
+            const int k = edge_k(s.edges[e], light, p);
+            int holding = 0;
             for (const Piece& pc : pieces)
-                inside = inside || (pc.edge == e && pc.holds(p, 1e-4));
-            outside += !inside;
+                holding += pc.edge == e && pc.counts(k) && pc.holds(p, 1e-4);
+            outside += holding == 0;
+            twice += holding > 1;
         }
     EXPECT_GT(checked, 200);
     EXPECT_EQ(outside, 0) << "of " << checked;
+    EXPECT_EQ(twice, 0) << "of " << checked;
+}
+
+// The list pass as the GPU runs it, on the CPU: from an eye outside, each piece whose boundary
+// the segment eye -> p enters before p makes a fragment, and a fragment pushes the edge when p
+// has k != 0 there, whether or not p lies in that piece. The two dihedral pieces meet along the
+// edge's line, so a segment can cross both; each piece counts only p of its own k, and every
+// point the edge changes is counted exactly once.
+TEST_P(ExactPieces, ListPassCountsEachEdgeOnce) {
+    Scene s;
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    const ShadowLight light = GetParam();
+    s.build(light);
+    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
+    ExactHulls hulls;
+    build_exact_hulls(s.edges, light, lo, hi, glm::vec3(4.0f, 5.0f, 6.0f), 0.1f, hulls);
+    const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
+    // 0: the segment misses the piece; 1: it enters it before p; -1: the eye is inside.
+    auto entered = [](const Piece& pc, glm::dvec3 e, glm::dvec3 p) {
+        double t_in = 0.0, t_out = 1.0;
+        bool outside = false;
+        for (const glm::dvec4& pl : pc.planes) {
+            const double f0 = glm::dot(glm::dvec3(pl), e) + pl.w;
+            const double f1 = glm::dot(glm::dvec3(pl), p) + pl.w;
+            if (f0 > 0.0) {
+                outside = true;
+                if (f1 > 0.0) return 0;
+                t_in = std::max(t_in, f0 / (f0 - f1));
+            } else if (f1 > 0.0) {
+                t_out = std::min(t_out, f0 / (f0 - f1));
+            }
+        }
+        if (!outside) return -1;
+        return t_in <= t_out ? 1 : 0;
+    };
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int checked = 0, wrong = 0, crossed_both = 0;
+    const ExactOptions o{.samples = 64, .closed_form = false};
+    for (glm::vec3 p : probe_points(2.9f, 16, 3))
+        for (size_t e = 0; e < s.edges.size(); ++e) {
+            const int k = edge_k(s.edges[e], light, p);
+            if (k == 0 || exact_visibility(p, light, {&s.edges[e], 1}, 0, o) == 1.0f) continue;
+            for (int view = 0; view < 8; ++view) {
+                const glm::vec3 eye = glm::vec3(0.0f, 1.0f, 0.0f) +
+                                      9.0f * glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+                int counted = 0, any = 0;
+                bool eye_inside = false;
+                for (const Piece& pc : pieces) {
+                    if (pc.edge != e) continue;
+                    const int hit = entered(pc, glm::dvec3(eye), glm::dvec3(p));
+                    eye_inside = eye_inside || hit < 0;
+                    any += hit > 0;
+                    counted += hit > 0 && pc.counts(k);
+                }
+                if (eye_inside) continue;
+                ++checked;
+                wrong += counted != 1;
+                crossed_both += any > 1;
+            }
+        }
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(crossed_both, 0); // the case the facing is for
+    EXPECT_EQ(wrong, 0) << "of " << checked;
 }
 
 // A light high above, and one just above the sphere and the torus (wide influence wedges, cut
@@ -356,9 +435,10 @@ INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
                                            ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}));
 
 // An edge whose line passes through the light: every point of its region (an edge point e, a
-// light point l, p = e + t(e - l)) inside the receivers' box lies in its piece, the region box cut
-// to the pyramid around the cone. Sampled on the region itself, its rim included (l on the
-// sphere's silhouette from e), where a cone too narrow would show.
+// light point l, p = e + t(e - l)) inside the receivers' box where the edge is a silhouette lies
+// in its piece of that k: the region box cut to the pyramid around the cone and to the dihedral
+// pieces. Sampled on the region itself, its rim included (l on the sphere's silhouette from e),
+// where a cone too narrow would show.
 TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
     Scene s;
     s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
@@ -376,12 +456,12 @@ TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
     for (size_t e = 0; e < s.edges.size(); ++e) {
         const glm::vec3 a(s.edges[e].a), b(s.edges[e].b);
         if (exact_influence_wedge(a, b, light, w)) continue; // a regular piece
-        const Piece* piece = nullptr;
+        bool has_piece = false;
         for (const Piece& pc : pieces)
-            if (pc.edge == e) piece = &pc;
-        if (!piece) continue; // kept as a rectangle
+            has_piece = has_piece || pc.edge == e;
+        if (!has_piece) continue; // kept as a rectangle
         ++edges;
-        for (int k = 0; k < 400; ++k) {
+        for (int k = 0; k < 2000; ++k) {
             const glm::vec3 q = a + u01(rng) * (b - a);
             // A light point on the sphere's silhouette seen from q (k even: the line from it
             // through q is tangent to the sphere, the cone's rim) or anywhere on the sphere.
@@ -396,12 +476,17 @@ TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
             const glm::vec3 p = q + (8.0f * u01(rng)) * (q - l);
             if (!glm::all(glm::lessThanEqual(lo, p)) || !glm::all(glm::lessThanEqual(p, hi)))
                 continue;
+            const int kp = edge_k(s.edges[e], light, p);
+            if (kp == 0) continue; // not a silhouette from p: no piece need hold it
             ++checked;
-            outside += !piece->holds(p, 1e-4);
+            bool inside = false;
+            for (const Piece& pc : pieces)
+                inside = inside || (pc.edge == e && pc.counts(kp) && pc.holds(p, 1e-4));
+            outside += !inside;
         }
     }
     EXPECT_GT(edges, 20);
-    EXPECT_GT(checked, 2000);
+    EXPECT_GT(checked, 1000); // most of the cone has k = 0
     EXPECT_EQ(outside, 0) << "of " << checked;
 }
 

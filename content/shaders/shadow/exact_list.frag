@@ -21,6 +21,7 @@ layout(std430, binding = 8) coherent buffer Nodes {
 flat in ExactEdge v_edge;
 flat in vec4 v_light; // centre, radius
 flat in mat4 v_window_to_world;
+flat in int v_k; // 0: any k
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
@@ -29,9 +30,11 @@ void main() {
     vec3 p = exact_point(v_window_to_world, gl_FragCoord.xy, depth);
     // The cheap test first: most hull fragments lie where the edge is no silhouette.
     const float eps = -kExactBehind * distance(v_light.xyz, p);
-    if (dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < eps ==
-        dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < eps)
-        return;
+    // A piece of a hull cut at the dihedral planes counts only the points of its own k: a ray
+    // may cross both pieces before the point.
+    int k = int(dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < eps) -
+            int(dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < eps);
+    if (k == 0 || (v_k != 0 && k != v_k)) return;
     LightFrame f;
     ProjectedEdge q;
     if (!light_frame(p, v_light, f) || !exact_project(v_edge, p, f, q)) return;

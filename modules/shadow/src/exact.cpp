@@ -421,15 +421,6 @@ bool exact_region_box(const GpuExactEdge& edge, const ShadowLight& light, glm::v
 
 namespace {
 
-bool all_outside(const WedgeHull& hull, glm::vec4 plane) {
-    for (uint32_t v = 0; v < hull.vertex_count; ++v)
-        if (!(glm::dot(glm::vec3(plane), glm::vec3(hull.vertices[v])) +
-                  plane.w * hull.vertices[v].w >
-              0.0f))
-            return false;
-    return true;
-}
-
 // For an edge whose line passes through the light (no plane through it is tangent to the
 // sphere): the box [lo, hi] cut to a square pyramid around the cone every point where the edge
 // can change a sample lies in. From a point p, the edge covers light point l when some edge point
@@ -462,9 +453,12 @@ bool through_light_hull(const GpuExactEdge& e, const ShadowLight& light, glm::ve
     for (int k = 0; k < 4; ++k) {
         const glm::vec3 n = -std::sin(theta) * u + std::cos(theta) * sides[k];
         faces[k] = glm::vec4(n, -glm::dot(n, a) - margin); // moved out by the margin
-        if (all_outside(hull, faces[k])) return false;
-        clip_wedge_hull(hull, faces[k]);
     }
+    // A cut that cannot be made leaves the hull larger: still a bound.
+    WedgeHull cut = hull;
+    const HullCut result = cut_hull(cut, faces);
+    if (result == HullCut::Empty) return false;
+    if (result == HullCut::Cut) hull = cut;
     return hull.triangle_count > 0;
 }
 
@@ -476,14 +470,53 @@ void grow_box(const WedgeHull& hull, glm::vec3& lo, glm::vec3& hi) {
     }
 }
 
-void append_hull(const WedgeHull& hull, uint32_t edge, std::vector<GpuWedgeVertex>& vertices,
-                 std::vector<uint32_t>& indices) {
+void append_hull(const WedgeHull& hull, uint32_t edge, uint32_t facing,
+                 std::vector<GpuWedgeVertex>& vertices, std::vector<uint32_t>& indices) {
     const uint32_t base = uint32_t(vertices.size());
     for (uint32_t v = 0; v < hull.vertex_count; ++v)
-        vertices.push_back({.position = hull.vertices[v], .wedge = edge});
+        vertices.push_back({.position = hull.vertices[v], .wedge = edge, .facing = facing});
     for (uint32_t t = 0; t < hull.triangle_count; ++t)
         for (int k = 0; k < 3; ++k)
             indices.push_back(base + hull.triangles[t][k]);
+}
+
+// The edge counts only where one of its triangles faces away from p and the other not
+// (exact_visibility's k): the hull cut to each of the two such dihedral pieces, {fwd(p) < 0 <=
+// back(p)} and {back(p) < 0 <= fwd(p)}, each plane moved out by the margin. A zero plane (an
+// open edge) is never negative: only the first piece, cut by fwd alone. Where a cut cannot be
+// made the hull goes once, whole: two uncut pieces would overlap, and a point in both would
+// count the edge twice. A ray can still cross both pieces (they meet along the edge's line), so
+// each piece's vertices carry the k it is for (GpuWedgeVertex::facing): the list pass counts a
+// point from the piece of its own k only. Grows [lo, hi] by what it appends.
+void append_dihedral_pieces(const WedgeHull& hull, const GpuExactEdge& e, float margin,
+                            uint32_t edge, std::vector<GpuWedgeVertex>& vertices,
+                            std::vector<uint32_t>& indices, glm::vec3& lo, glm::vec3& hi) {
+    const glm::vec4 grow(0.0f, 0.0f, 0.0f, -margin);
+    WedgeHull pieces[2];
+    uint32_t facings[2];
+    int count = 0;
+    for (int side = 0; side < 2; ++side) {
+        const glm::vec4 behind = side == 0 ? e.plane_fwd : e.plane_back;
+        const glm::vec4 facing = side == 0 ? e.plane_back : e.plane_fwd;
+        if (glm::vec3(behind) == glm::vec3(0.0f)) continue; // never negative
+        glm::vec4 cuts[2] = {behind + grow, -facing + grow};
+        const size_t planes = glm::vec3(facing) == glm::vec3(0.0f) ? 1 : 2;
+        pieces[count] = hull;
+        const HullCut r = cut_hull(pieces[count], std::span<const glm::vec4>(cuts, planes));
+        if (r == HullCut::Empty) continue;
+        if (r == HullCut::Failed) {
+            append_hull(hull, edge, kAnyFacing, vertices, indices);
+            grow_box(hull, lo, hi);
+            return;
+        }
+        // side 0 holds the points where fwd alone is negative: k = +1; side 1, k = -1.
+        facings[count] = side == 0 ? kFacingPlus : kFacingMinus;
+        if (pieces[count].triangle_count > 0) ++count;
+    }
+    for (int k = 0; k < count; ++k) {
+        append_hull(pieces[k], edge, facings[k], vertices, indices);
+        grow_box(pieces[k], lo, hi);
+    }
 }
 
 } // namespace
@@ -492,7 +525,7 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
                        glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
                        float near_radius, ExactHulls& out) {
     Wedge w;
-    WedgeHull hull, piece;
+    WedgeHull hull;
     // Planes moved outwards by this much: points on a triangle's own plane (its surface) stay in.
     const float margin = 1e-4f * glm::length(receivers_max - receivers_min);
     for (size_t i = 0; i < edges.size(); ++i) {
@@ -502,15 +535,13 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
             glm::vec4 faces[4];
             const bool boxed = exact_region_box(e, light, receivers_min, receivers_max, lo, hi);
             if (boxed && through_light_hull(e, light, lo, hi, margin, hull, faces)) {
-                // Drawn whole (no dihedral cuts: those left sliver holes in the image).
                 bool near = glm::all(glm::lessThanEqual(lo - near_radius - margin, eye)) &&
                             glm::all(glm::lessThanEqual(eye, hi + near_radius + margin));
                 for (const glm::vec4& f : faces)
                     near = near && plane_at(f, eye) <= near_radius;
-                append_hull(hull, uint32_t(i), out.vertices,
-                            near ? out.near_indices : out.far_indices);
                 glm::vec3 box_lo(INFINITY), box_hi(-INFINITY);
-                grow_box(hull, box_lo, box_hi);
+                append_dihedral_pieces(hull, e, margin, uint32_t(i), out.vertices,
+                                       near ? out.near_indices : out.far_indices, box_lo, box_hi);
                 out.boxes.insert(out.boxes.end(),
                                  {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
                 continue;
@@ -527,30 +558,7 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
             plane_at(w.front, eye) <= near_radius && plane_at(w.back, eye) <= near_radius &&
             plane_at(w.left, eye) <= near_radius && plane_at(w.right, eye) <= near_radius;
         std::vector<uint32_t>& idx = near ? out.near_indices : out.far_indices;
-        // The edge counts only where one of its triangles faces away from p and the other not
-        // (exact_visibility's k): the influence hull cut to each of the two such dihedral pieces,
-        // {fwd(p) < 0 <= back(p)} and {back(p) < 0 <= fwd(p)}. A zero plane (an open edge) is never
-        // negative: only the first piece, cut by fwd alone.
-        const glm::vec4 grow(0.0f, 0.0f, 0.0f, -margin);
-        for (int side = 0; side < 2; ++side) {
-            const glm::vec4 behind = side == 0 ? e.plane_fwd : e.plane_back;
-            const glm::vec4 facing = side == 0 ? e.plane_back : e.plane_fwd;
-            if (glm::vec3(behind) == glm::vec3(0.0f)) continue; // never negative
-            piece = hull;
-            const glm::vec4 cuts[2] = {behind + grow, -facing + grow};
-            bool empty = false;
-            for (const glm::vec4& cut : cuts) {
-                if (glm::vec3(cut) == glm::vec3(0.0f)) continue; // an open edge's missing plane
-                if (all_outside(piece, cut)) {
-                    empty = true;
-                    break;
-                }
-                clip_wedge_hull(piece, cut); // unchanged when nothing is outside or it cannot
-            }
-            if (empty || piece.triangle_count == 0) continue;
-            append_hull(piece, uint32_t(i), out.vertices, idx);
-            grow_box(piece, box_lo, box_hi);
-        }
+        append_dihedral_pieces(hull, e, margin, uint32_t(i), out.vertices, idx, box_lo, box_hi);
         out.boxes.insert(out.boxes.end(), {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
     }
 }

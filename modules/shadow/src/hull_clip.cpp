@@ -386,6 +386,52 @@ uint32_t append_quad_in_box(std::span<const glm::vec4, 4> quad, glm::vec3 lo, gl
     return uint32_t(out.size() - first);
 }
 
+namespace {
+
+// Drops the vertices no face uses, renumbering the faces' (each cut appends its new vertices and
+// leaves the dead ones in place).
+void compact(PolyHull& p) {
+    std::array<uint8_t, PolyHull::kMaxVertices> remap;
+    uint32_t n = 0;
+    for (uint32_t i = 0; i < p.vertex_count; ++i) {
+        if (!p.alive[i]) continue;
+        remap[i] = uint8_t(n);
+        p.vertices[n] = p.vertices[i];
+        p.alive[n++] = true;
+    }
+    p.vertex_count = n;
+    for (uint32_t f = 0; f < p.face_count; ++f)
+        for (uint32_t k = 0; k < p.faces[f].count; ++k)
+            p.faces[f].v[k] = remap[p.faces[f].v[k]];
+}
+
+} // namespace
+
+HullCut cut_hull(WedgeHull& hull, std::span<const glm::vec4> planes) {
+    PolyHull p;
+    if (!to_polygons(hull, p)) return HullCut::Failed;
+    for (const glm::vec4& plane : planes) {
+        bool inside = false, outside = false;
+        for (uint32_t i = 0; i < p.vertex_count; ++i) {
+            if (!p.alive[i]) continue;
+            const glm::vec4& v = p.vertices[i];
+            const float d = glm::dot(glm::vec3(plane), glm::vec3(v)) + plane.w * v.w;
+            if (!std::isfinite(d)) return HullCut::Failed;
+            (d > 0.0f ? outside : inside) = true;
+        }
+        if (!inside) return HullCut::Empty;
+        if (!outside) continue;
+        if (!clip_polygons(p, plane)) return HullCut::Failed;
+        compact(p);
+    }
+    WedgeHull out;
+    if (!to_triangles(p, out)) return HullCut::Failed;
+    out.crossed_front = hull.crossed_front;
+    out.crossed_back = hull.crossed_back;
+    hull = out;
+    return HullCut::Cut;
+}
+
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane) {
     PolyHull p;
     return to_polygons(hull, p) && clip_polygons(p, plane) && to_triangles(p, hull);

@@ -98,6 +98,7 @@ void ExactLiPass::upload() {
             hull_vao_ = gpu::VertexArray::create();
             hull_vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
             hull_vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
+            hull_vao_.attribute_int(2, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, facing));
             hull_vao_.vertex_buffer(0, hull_vertices_, 0, sizeof(GpuWedgeVertex));
             if (hull_indices_) hull_vao_.index_buffer(hull_indices_);
         }
@@ -229,6 +230,7 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
             rect_vao_ = gpu::VertexArray::create();
             rect_vao_.attribute(0, 0, 4, GL_FLOAT, offsetof(GpuWedgeVertex, position));
             rect_vao_.attribute_int(1, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, wedge));
+            rect_vao_.attribute_int(2, 0, 1, GL_UNSIGNED_INT, offsetof(GpuWedgeVertex, facing));
             rect_vao_.vertex_buffer(0, rects_, 0, sizeof(GpuWedgeVertex));
         }
         rects_.update(0, std::span<const GpuWedgeVertex>(rect_vertices_));

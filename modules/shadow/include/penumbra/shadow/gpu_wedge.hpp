@@ -96,11 +96,13 @@ enum class WedgeFace : uint32_t { Front = 0, Back = 1, Left = 2, Right = 3, Far 
 // counter-clockwise seen from outside the polyhedron, so back-face culling keeps the faces the
 // GPU must rasterize; WedgeOutput::hull_faces holds each triangle's WedgeFace (gl_PrimitiveID
 // indexes it) for debug views: the LI evaluation itself does not need it.
-//   GLSL / vertex attributes: vec4 position; uint wedge; (then 12 bytes of padding)
+//   GLSL / vertex attributes: vec4 position; uint wedge; uint facing; (then 8 bytes of padding)
+// facing is the exact method's (exact.hpp): which k a piece of an influence hull is for.
+constexpr uint32_t kAnyFacing = 0, kFacingPlus = 1, kFacingMinus = 2;
 struct alignas(16) GpuWedgeVertex {
     glm::vec4 position;
     uint32_t wedge; // index into the light's GpuWedge array (flat: same for all its vertices)
-    uint32_t pad0 = 0;
+    uint32_t facing = kAnyFacing;
     uint32_t pad1 = 0;
     uint32_t pad2 = 0;
 };
@@ -108,5 +110,6 @@ struct alignas(16) GpuWedgeVertex {
 static_assert(sizeof(GpuWedgeVertex) == 32);
 static_assert(offsetof(GpuWedgeVertex, position) == 0);
 static_assert(offsetof(GpuWedgeVertex, wedge) == 16);
+static_assert(offsetof(GpuWedgeVertex, facing) == 20);
 
 } // namespace penumbra::shadow

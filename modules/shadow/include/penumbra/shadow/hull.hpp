@@ -40,6 +40,15 @@ bool build_wedge_hull(const Wedge& wedge, WedgeHull& hull);
 // and the function returns false.
 bool clip_wedge_hull(WedgeHull& hull, glm::vec4 plane);
 
+// Keeps the part of a convex hull on the negative side of every plane, cut in one polygon form:
+// caps stay whole from cut to cut and dead vertices are dropped, so a box takes a dozen cuts
+// where clip_wedge_hull, one at a time, would overflow the limits. Planes nothing lies outside
+// of are skipped. Empty when everything lies outside one plane; Failed, and the hull as it was,
+// when a cut does not apply (as clip_wedge_hull's) or the result would not fit: the caller must
+// then not take the hull for its cut form.
+enum class HullCut { Cut, Empty, Failed };
+HullCut cut_hull(WedgeHull& hull, std::span<const glm::vec4> planes);
+
 // The box [lo, hi] as a hull clip_wedge_hull can cut: 8 vertices and 12 triangles,
 // counter-clockwise seen from outside, each its own face (WedgeFace::Far).
 void box_hull(glm::vec3 lo, glm::vec3 hi, WedgeHull& hull);
