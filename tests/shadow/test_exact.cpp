@@ -246,12 +246,17 @@ TEST(ExactClosedForm, StraightEdgeMatchesTheCircularSegment) {
     EXPECT_LT(sum / n, 0.002);
 }
 
+// The hull tests' casters: a torus and a sphere beside it, over the box [-3, 3] x [0, 2] x [-3, 3].
+void add_torus_and_sphere(Scene& s) {
+    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
+    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+}
+
 // Every probe point where an edge alone changes a sample's count lies in that edge's region box
 // (the screen rectangles of edges without a hull come from it), and some edges have hulls.
 TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
     Scene s;
-    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    add_torus_and_sphere(s);
     const ShadowLight light{{-0.5f, 4.5f, 0.8f}, 0.8f};
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
@@ -324,8 +329,7 @@ class ExactPieces : public ::testing::TestWithParam<ShadowLight> {};
 
 TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
     Scene s;
-    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    add_torus_and_sphere(s);
     const ShadowLight light = GetParam();
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
@@ -370,8 +374,7 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
 // point the edge changes is counted exactly once.
 TEST_P(ExactPieces, ListPassCountsEachEdgeOnce) {
     Scene s;
-    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    add_torus_and_sphere(s);
     const ShadowLight light = GetParam();
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
@@ -441,8 +444,7 @@ INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
 // where a cone too narrow would show.
 TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
     Scene s;
-    s.casters.push_back(std::make_unique<Caster>(test::torus({0, 1.2f, 0}, 0.9f, 0.3f, 24, 12)));
-    s.casters.push_back(std::make_unique<Caster>(test::uv_sphere({1.2f, 0.8f, 1.0f}, 0.4f, 16, 8)));
+    add_torus_and_sphere(s);
     const ShadowLight light{{1.2f, 2.0f, 1.0f}, 0.5f};
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
