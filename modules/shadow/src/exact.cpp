@@ -350,8 +350,14 @@ bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 l
         if (!build_wedge_hull(w, hull) || !clip_hull_to_box(hull, lo, hi)) return false;
     } else {
         box_hull(lo, hi, hull);
+        glm::vec4 planes[4];
+        size_t n = 0;
         for (const glm::vec4& plane : {w.front, w.back, w.left, w.right})
-            if (has_plane(plane)) clip_wedge_hull(hull, plane);
+            if (has_plane(plane)) planes[n++] = plane;
+        WedgeHull cut = hull; // a cut that cannot be made leaves the box: still a bound
+        const HullCut r = cut_hull(cut, std::span<const glm::vec4>(planes, n));
+        if (r == HullCut::Empty) return false;
+        if (r == HullCut::Cut) hull = cut;
     }
     for (uint32_t v = 0; v < hull.vertex_count; ++v)
         if (hull.vertices[v].w == 0.0f) return false;
