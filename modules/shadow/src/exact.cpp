@@ -354,10 +354,8 @@ bool influence_hull(const GpuExactEdge& e, const ShadowLight& light, glm::vec3 l
         size_t n = 0;
         for (const glm::vec4& plane : {w.front, w.back, w.left, w.right})
             if (has_plane(plane)) planes[n++] = plane;
-        WedgeHull cut = hull; // a cut that cannot be made leaves the box: still a bound
-        const HullCut r = cut_hull(cut, std::span<const glm::vec4>(planes, n));
-        if (r == HullCut::Empty) return false;
-        if (r == HullCut::Cut) hull = cut;
+        // A cut that cannot be made leaves the box (cut_hull: Failed), still a bound.
+        if (cut_hull(hull, std::span<const glm::vec4>(planes, n)) == HullCut::Empty) return false;
     }
     for (uint32_t v = 0; v < hull.vertex_count; ++v)
         if (hull.vertices[v].w == 0.0f) return false;
@@ -460,11 +458,8 @@ bool through_light_hull(const GpuExactEdge& e, const ShadowLight& light, glm::ve
         const glm::vec3 n = -std::sin(theta) * u + std::cos(theta) * sides[k];
         faces[k] = glm::vec4(n, -glm::dot(n, a) - margin); // moved out by the margin
     }
-    // A cut that cannot be made leaves the hull larger: still a bound.
-    WedgeHull cut = hull;
-    const HullCut result = cut_hull(cut, faces);
-    if (result == HullCut::Empty) return false;
-    if (result == HullCut::Cut) hull = cut;
+    // A cut that cannot be made leaves the hull larger (cut_hull: Failed), still a bound.
+    if (cut_hull(hull, faces) == HullCut::Empty) return false;
     return hull.triangle_count > 0;
 }
 
