@@ -118,7 +118,7 @@ TEST(FlythroughCli, FillSweepRunsEachSwitch) {
     ASSERT_EQ(o.code, 0) << o.text;
     auto summary = nlohmann::json::parse(*file::read_text(out / "summary.json"));
     EXPECT_EQ(summary["sweep"]["param"], "fill");
-    ASSERT_EQ(summary["runs"].size(), 8u) << o.text; // off, split, gate, half x 2 methods
+    ASSERT_EQ(summary["runs"].size(), 10u) << o.text; // off, split, gate, half, copy x 2 methods
     std::vector<std::string> labels;
     for (const auto& r : summary["runs"])
         labels.push_back(r["label"].get<std::string>());
@@ -126,7 +126,8 @@ TEST(FlythroughCli, FillSweepRunsEachSwitch) {
     EXPECT_EQ(labels[2], "fill=split");
     EXPECT_EQ(labels[4], "fill=gate");
     EXPECT_EQ(labels[6], "fill=half");
+    EXPECT_EQ(labels[8], "fill=copy");
     std::string html = *file::read_text(out / "report.html");
     EXPECT_NE(html.find("Sweep: fill"), std::string::npos);
-    EXPECT_NE(run("--sweep fill --values 4 --quiet").code, 0);
+    EXPECT_NE(run("--sweep fill --values 5 --quiet").code, 0);
 }

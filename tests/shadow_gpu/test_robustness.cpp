@@ -11,7 +11,8 @@
 // read every step) at receiver points of the same frame: bit for bit equal to point_visibility
 // over the same lights and caster data, and near the brute-force area-light reference
 // (reference.hpp). The exact method renders each scene too: finite, within [0, 1] and at
-// least as close to the reference as the wedges.
+// least as close to the reference as the wedges. The wedges read the scene depth both ways
+// (DepthCopy: the depth buffer itself, and a copy) with bit-identical LI.
 #include "../render/scene_fixture.hpp"
 #include "gpu/gl_fixture.hpp"
 
@@ -146,6 +147,30 @@ protected:
         std::vector<std::vector<float>> w;
         for (size_t k = 0; k < lights; ++k)
             w.push_back((*r)->read_li(int(k)));
+        // Read from a copy (a texture fetch after early depth tests) instead of the depth
+        // buffer itself (DepthCopy), the scene depth is the same and so is every pixel's LI,
+        // unrounded too (a depth off by an ulp would show there).
+        const bool round = frame.li().round;
+        frame.li().round = false;
+        std::vector<std::vector<float>> fetched;
+        for (bool fetch : {true, false}) {
+            EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges},
+                                         {.wedge_pass = {.depth_fetch = fetch}}));
+            frame.run(reg, jobs_, view);
+            for (size_t k = 0; k < lights; ++k) {
+                const auto li = (*r)->read_li(int(k));
+                if (fetch) {
+                    fetched.push_back(li);
+                    continue;
+                }
+                size_t differ = 0;
+                for (size_t i = 0; i < li.size(); ++i)
+                    differ +=
+                        std::bit_cast<uint32_t>(li[i]) != std::bit_cast<uint32_t>(fetched[k][i]);
+                EXPECT_EQ(differ, 0u) << s.name << " light " << k << ": depth copy against fetch";
+            }
+        }
+        frame.li().round = round;
         const auto depth = (*r)->read_depth();
         // Top row first; reversed-Z depth is z_ndc (clip control zero to one).
         auto surface_point = [&](size_t i) {

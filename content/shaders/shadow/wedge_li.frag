@@ -6,14 +6,18 @@
 // The scene point comes from the depth pre-pass, in window space (wedge_window.glsl); E is the
 // camera. In LiMode::Both the same fragment also adds into a second target, the 255/n mix
 // layer, so a frame that needs the per-light layers and the mix rasterizes each wedge once.
-// The switches are compiled in (WEDGE_FALLOFF, WEDGE_ROUND, WEDGE_CORRECTION_ONLY): on
-// llvmpipe every uniform a fragment reads costs about as much as a plane test.
-#include "wedge_window.glsl"
-
+// The switches are compiled in (WEDGE_FALLOFF, WEDGE_ROUND, WEDGE_CORRECTION_ONLY and
+// SCENE_DEPTH_FETCH, scene_depth.glsl): on llvmpipe every uniform a fragment reads costs about
+// as much as a plane test.
+#if SCENE_DEPTH_FETCH
+#extension GL_ARM_shader_framebuffer_fetch_depth_stencil : require
+#else
 // Hull faces behind the scene never run the shader (the pass writes no depth).
 layout(early_fragment_tests) in;
+#endif
+#include "scene_depth.glsl"
+#include "wedge_window.glsl"
 
-layout(binding = 2) uniform sampler2D u_scene_depth; // a copy of the pre-pass depth
 // Read once, at the end, by the fragments that get that far (a flat input costs every block).
 uniform float u_scale;     // 255 or 255/n
 uniform float u_mix_scale; // 255/n into the second target (LiMode::Both; else unattached)
@@ -23,7 +27,7 @@ layout(location = 0) out float o_li;
 layout(location = 1) out float o_mix;
 
 void main() {
-    float depth = texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r;
+    float depth = scene_depth();
     if (depth <= 0.0) discard; // nothing drawn here (reversed-Z clear): no receiver
     vec3 x = vec3(gl_FragCoord.xy, depth);
 #if WEDGE_CORRECTION_ONLY

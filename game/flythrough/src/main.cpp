@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     cli.add_option("--sweep", opt.sweep,
                    "sweep one parameter: triangles (procedural caster, 1k..1M) | lights (1..8) | "
                    "resolution (square) | radius | fill (the LI pass's switches: 0 off, "
-                   "1 --li-split, 2 --li-gate, 3 --li-half)")
+                   "1 --li-split, 2 --li-gate, 3 --li-half, 4 --li-depth-copy)")
         ->check(CLI::IsMember({"triangles", "lights", "resolution", "radius", "fill"}));
     cli.add_option("--values", opt.sweep_values, "the sweep's values (default per parameter)")
         ->delimiter(',');
@@ -141,6 +141,9 @@ int main(int argc, char** argv) {
     cli.add_flag("--li-gate", opt.li_gate,
                  "LI pass: the wedge shader only where a hull can hold the scene point (implies "
                  "--li-split)");
+    cli.add_flag("--li-depth-copy", opt.li_depth_copy,
+                 "LI pass: read the scene depth from a copy (texture fetch, early depth tests), "
+                 "not from the depth buffer itself (framebuffer fetch, where the driver has it)");
     cli.add_flag("--exact-whole-quads", opt.exact_whole_quads,
                  "exact: count the hard part with the quads whole, not cut to the receivers' box");
     cli.add_flag("--li-half", opt.li_half,

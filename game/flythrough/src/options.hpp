@@ -39,6 +39,7 @@ struct Options {
     bool progress = true;
     bool falloff = false;                   // s' = 3s^2 - 2s^3
     bool li_split = false, li_gate = false; // the LI pass's fill switches (WedgePassOptions)
+    bool li_depth_copy = false;             // off: fragments fetch the depth (DepthCopy)
     bool exact_whole_quads = false;         // exact: quads not cut to the receivers' box
     bool li_half = false;                   // RendererOptions::half_res_visibility
     bool quiet = false;

@@ -59,7 +59,9 @@ RunSpec base_spec(const Options& opt) {
     s.light_radius = opt.light_radius;
     s.li_per_light = opt.li_mode == "per-light";
     s.falloff = opt.falloff;
-    s.wedge_pass = {.split_hard = opt.li_split || opt.li_gate, .gate = opt.li_gate};
+    s.wedge_pass = {.split_hard = opt.li_split || opt.li_gate,
+                    .gate = opt.li_gate,
+                    .depth_fetch = !opt.li_depth_copy};
     s.li_half = opt.li_half;
     s.exact_clip_quads = !opt.exact_whole_quads;
     s.debug_wedges = opt.debug_wedges;
@@ -120,7 +122,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "lights") return {1, 2, 4, 8};
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
-    if (param == "fill") return {0, 1, 2, 3};
+    if (param == "fill") return {0, 1, 2, 3, 4};
     return {};
 }
 
@@ -200,15 +202,16 @@ int run_sweep(const Options& opt) {
             spec.label = fmt::format("resolution={}", int(v));
         } else if (opt.sweep == "fill") {
             // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate (WedgePassOptions), 3
-            // half-resolution visibility (RendererOptions).
-            if (!(v == 0 || v == 1 || v == 2 || v == 3))
+            // half-resolution visibility (RendererOptions), 4 the depth from a copy.
+            if (!(v == 0 || v == 1 || v == 2 || v == 3 || v == 4))
                 return fail(Error::make(Errc::InvalidArgument,
-                                        "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate) or "
-                                        "3 (half)",
+                                        "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate), "
+                                        "3 (half) or 4 (depth copy)",
                                         v));
-            spec.wedge_pass = {.split_hard = v == 1 || v == 2, .gate = v == 2};
+            spec.wedge_pass = {
+                .split_hard = v == 1 || v == 2, .gate = v == 2, .depth_fetch = v != 4};
             spec.li_half = v == 3;
-            static constexpr const char* kFill[] = {"off", "split", "gate", "half"};
+            static constexpr const char* kFill[] = {"off", "split", "gate", "half", "copy"};
             spec.label = fmt::format("fill={}", kFill[int(v)]);
         } else {
             if (!(v >= 0 && v <= 1e4))

@@ -112,6 +112,8 @@ bool shadow_controls_panel(ShadowControls& c) {
     changed |= ImGui::Checkbox("LI gate", &c.li_gate);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("LI half resolution", &c.li_half);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("LI depth copy", &c.li_depth_copy);
     changed |= ImGui::SliderFloat("light radius x", &c.radius_scale, 0.0f, 4.0f, "%.2f");
     if (c.light_count_slider)
         changed |= ImGui::SliderInt("lights", &c.light_count, c.min_lights, c.max_lights);

@@ -20,7 +20,8 @@ Status apply_shadow_controls(const ShadowControls& c, pipeline::FramePipeline& f
     li.falloff = c.falloff;
     li.mode = c.li_mode == LiModeChoice::Mix ? shadow::LiMode::Mix : shadow::LiMode::PerLight;
     frame.set_radius_scale(c.radius_scale);
-    const shadow::WedgePassOptions fill{.split_hard = c.li_split || c.li_gate, .gate = c.li_gate};
+    const shadow::WedgePassOptions fill{
+        .split_hard = c.li_split || c.li_gate, .gate = c.li_gate, .depth_fetch = !c.li_depth_copy};
     if (auto s = frame.set_method(*method, {.wedge_pass = fill}); !s) return s;
     frame.renderer().options().half_res_visibility = c.li_half;
     frame.set_debug_overlay(c.wedge_wireframe, c.silhouettes);

@@ -305,7 +305,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     Stopwatch up;
     upload();
     stats_.upload_ms = up.elapsed_ms();
-    depth_copy_.update(ctx);
+    depth_copy_.update(ctx, false);
     check_list_overflow(); // the last frame's peak: long finished, so no stall to speak of
     ensure_targets(ctx);
     glDisable(GL_FRAMEBUFFER_SRGB);

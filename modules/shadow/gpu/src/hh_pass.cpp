@@ -224,7 +224,7 @@ void HeckbertHerfPass::execute(render::FrameContext& ctx) {
     if (!ensure_resources(ctx)) return;
     sync_casters(ctx.scene);
     // The shaders read the scene depth while the volumes depth-test against it: sample a copy.
-    depth_copy_.update(ctx);
+    depth_copy_.update(ctx, false);
     const size_t n = ctx.lights.size();
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (options_.li_mode != LiMode::PerLight && n > 0)

@@ -54,7 +54,7 @@ bool PcssLiPass::ensure_resources(render::FrameContext& ctx) {
 
 void PcssLiPass::execute(render::FrameContext& ctx) {
     if (!ensure_resources(ctx)) return;
-    depth_copy_.update(ctx);
+    depth_copy_.update(ctx, false);
     size_t n = ctx.lights.size();
     bool per_light = options_.li_mode != LiMode::Mix;
     bool mix = options_.li_mode != LiMode::PerLight;

@@ -15,13 +15,15 @@ render::VisibilityMode WedgeLiPass::mode() const {
 Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     // The fragment shader's switches are compiled in (wedge_li.frag): one program per set.
     const bool split = options_.split_hard;
-    const int variant = int(li_.falloff) | int(li_.round) << 1 | int(split) << 2;
+    // The gate needs early stencil tests, which a depth-fetching shader cannot have.
+    fetch_ = depth_copy_.fetch(options_.depth_fetch && !(split && options_.gate));
+    const int variant = int(li_.falloff) | int(li_.round) << 1 | int(split) << 2 | int(fetch_) << 3;
     if (!programs_[variant].valid()) {
-        auto p = shaders.load(fmt::format("wedge_li_{}", variant),
-                              {"shadow/wedge.vert", "shadow/wedge_li.frag"},
-                              {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
-                               fmt::format("WEDGE_ROUND {}", int(li_.round)),
-                               fmt::format("WEDGE_CORRECTION_ONLY {}", int(split))});
+        auto p = shaders.load(
+            fmt::format("wedge_li_{}", variant), {"shadow/wedge.vert", "shadow/wedge_li.frag"},
+            {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
+             fmt::format("WEDGE_ROUND {}", int(li_.round)),
+             fmt::format("WEDGE_CORRECTION_ONLY {}", int(split)), scene_depth_define(fetch_)});
         if (!p) return p.error();
         programs_[variant] = *p;
     }
@@ -88,11 +90,13 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
     }
     glDisable(GL_STENCIL_TEST);
     if (r.near_count) {
-        // Back faces, no depth test: one fragment per pixel whose ray leaves the hull.
-        glDisable(GL_DEPTH_TEST);
+        // Back faces, no depth test: one fragment per pixel whose ray leaves the hull. (ALWAYS
+        // rather than disabled, so a depth-fetching shader still has the depth buffer bound.)
+        glDepthFunc(GL_ALWAYS);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
         draw_indices(r.near_first, r.near_count);
+        glDepthFunc(GL_GREATER);
     }
 }
 
@@ -185,9 +189,8 @@ void WedgeLiPass::execute(render::FrameContext& ctx) {
         return;
     }
     upload();
-    depth_copy_.update(ctx);
+    depth_copy_.update(ctx, fetch_);
     if (wedges_) wedges_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
-    depth_copy_.texture().bind(2);
     vao_.bind();
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);

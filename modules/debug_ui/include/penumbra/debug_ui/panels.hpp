@@ -58,7 +58,8 @@ struct ShadowControls {
     // The LI pass's fill switches: WedgePassOptions split_hard / gate (wedges only) and
     // RendererOptions::half_res_visibility (every method).
     bool li_split = false, li_gate = false, li_half = false;
-    float radius_scale = 1.0f; // multiplies every light's radius
+    bool li_depth_copy = false; // WedgePassOptions::depth_fetch off
+    float radius_scale = 1.0f;  // multiplies every light's radius
     int light_count = 3;
     int max_lights = 4;
     int min_lights = 1;

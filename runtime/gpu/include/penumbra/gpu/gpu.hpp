@@ -2,6 +2,7 @@
 #pragma once
 
 #include "penumbra/gpu/buffer.hpp"
+#include "penumbra/gpu/caps.hpp"
 #include "penumbra/gpu/debug.hpp"
 #include "penumbra/gpu/framebuffer.hpp"
 #include "penumbra/gpu/gl.hpp"

@@ -21,8 +21,8 @@
 
 namespace penumbra::shadow {
 
-// Fill switches of the LI pass (README "Fill"). Neither changes what a pixel adds up to beyond
-// float rounding; both change how much of the heavy shader runs.
+// Fill switches of the LI pass (README "Fill switches"). None changes what a pixel adds up to
+// beyond float rounding; each changes how much of the heavy shader runs, or what it costs.
 struct WedgePassOptions {
     // The hard part apart: the quads' crossings counted by rasterizing FrameShadows'
     // quad_vertices with a constant shader (±k, z-pass against the scene, depth clamp), the wedge
@@ -31,6 +31,9 @@ struct WedgePassOptions {
     // With split_hard: the wedge shader runs only where a hull's back face lies behind the scene
     // point (marked in the stencil by a trivial pass), §5's depth-bounds culling in stencil form.
     bool gate = false;
+    // Fragments read the scene depth from the depth buffer itself where the driver allows it
+    // (DepthCopy): no copy and no texture fetch, but late depth tests. Ignored with the gate.
+    bool depth_fetch = true;
 };
 
 class WedgeLiPass : public render::VisibilityPass {
@@ -53,7 +56,9 @@ private:
     const FrameShadows& frame_;
     const LiSettings& li_;
     gpu::ProgramHandle program_, quad_program_, gate_program_; // program_: this frame's variant
-    std::array<gpu::ProgramHandle, 8> programs_; // falloff | round << 1 | split_hard << 2
+    // falloff | round << 1 | split_hard << 2 | depth fetch << 3
+    std::array<gpu::ProgramHandle, 16> programs_;
+    bool fetch_ = false; // this frame's program reads the depth buffer (DepthCopy::fetch)
     WedgePassOptions options_;
     bool program_failed_ = false;
     gpu::Buffer wedges_, vertices_, indices_, quads_;
