@@ -33,6 +33,7 @@ Result<std::unique_ptr<Session>> Session::create(const SessionDesc& desc) {
     std::unique_ptr<Session> s(new Session());
     s->desc_ = desc;
     app::AppDesc ad;
+    ad.retain_heap = true;
     ad.context.headless = true;
     ad.context.width = desc.width, ad.context.height = desc.height;
     auto app = app::App::create(ad);

@@ -89,6 +89,7 @@ Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) 
     desc.context.title = "Penumbra flythrough";
     desc.context.vsync = false;
     desc.fixed_frame_time = true; // one fixed step per frame: repeatable runs
+    desc.retain_heap = true;      // as the game: measure what it runs
     auto app = app::App::create(desc);
     if (!app) return app.error();
     s->app_ = std::move(*app);

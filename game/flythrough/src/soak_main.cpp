@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     desc.context.width = desc.context.height = size;
     desc.fixed_dt = 1.0 / 60.0;
     desc.fixed_frame_time = true;
+    desc.retain_heap = true;
     auto app = app::App::create(desc);
     if (!app) {
         std::fprintf(stderr, "penumbra-soak: %s\n", app.error().message.c_str());

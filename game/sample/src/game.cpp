@@ -69,6 +69,7 @@ int Game::setup() {
     }
     app::AppDesc desc;
     desc.quit_on_signals = true;
+    desc.retain_heap = true;
     desc.context.headless = opt_.headless;
     desc.context.width = opt_.width;
     desc.context.height = opt_.height;

@@ -51,6 +51,7 @@ Viewer::~Viewer() {
 Status Viewer::setup() {
     app::AppDesc desc;
     desc.quit_on_signals = true;
+    desc.retain_heap = true;
     desc.context.headless = opt_.headless;
     desc.context.width = opt_.width;
     desc.context.height = opt_.height;

@@ -3,6 +3,7 @@
 #include "penumbra/core/clock.hpp"
 #include "penumbra/core/log.hpp"
 #include "penumbra/gpu/debug.hpp"
+#include "penumbra/platform/heap.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -28,6 +29,9 @@ Result<std::unique_ptr<App>> App::create(const AppDesc& desc) {
         std::signal(SIGTERM, on_quit_signal);
         std::signal(SIGINT, on_quit_signal);
     }
+    if (desc.retain_heap && !platform::retain_freed_memory())
+        log::warn("app",
+                  "the heap's thresholds could not be set: freed memory goes back to the OS");
     auto ctx = platform::Context::create(desc.context);
     if (!ctx) return ctx.error();
     app->context_ = std::move(*ctx);

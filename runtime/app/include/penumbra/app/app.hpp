@@ -27,6 +27,9 @@ struct AppDesc {
     // SIGINT and SIGTERM end the loop like closing the window (the program's own shutdown runs:
     // screenshots, reports). Process-wide, so only a program's own App asks for it.
     bool quit_on_signals = false;
+    // Freed memory stays in the process for the next frame (platform::retain_freed_memory):
+    // on llvmpipe the heap's trimming cost up to half the frame. Process-wide, like the above.
+    bool retain_heap = false;
 };
 
 // What the frame callback gets.
