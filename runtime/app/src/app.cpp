@@ -29,9 +29,9 @@ Result<std::unique_ptr<App>> App::create(const AppDesc& desc) {
         std::signal(SIGTERM, on_quit_signal);
         std::signal(SIGINT, on_quit_signal);
     }
+    // Refused under a sanitizer's allocator, for one: a speed policy, not worth a warning.
     if (desc.retain_heap && !platform::retain_freed_memory())
-        log::warn("app",
-                  "the heap's thresholds could not be set: freed memory goes back to the OS");
+        log::debug("app", "the heap's thresholds were not taken: freed memory goes back to the OS");
     auto ctx = platform::Context::create(desc.context);
     if (!ctx) return ctx.error();
     app->context_ = std::move(*ctx);
