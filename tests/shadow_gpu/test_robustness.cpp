@@ -20,6 +20,7 @@
 #include "penumbra/assets/gltf.hpp"
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/gpu/caps.hpp"
 #include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/components.hpp"
@@ -150,6 +151,8 @@ protected:
         // Read from a copy (a texture fetch after early depth tests) instead of the depth
         // buffer itself (DepthCopy), the scene depth is the same and so is every pixel's LI,
         // unrounded too (a depth off by an ulp would show there).
+        if (!gpu::has_extension("GL_ARM_shader_framebuffer_fetch_depth_stencil"))
+            std::printf("[ robustness ] no depth fetch here: both runs read the copy\n");
         const bool round = frame.li().round;
         frame.li().round = false;
         std::vector<std::vector<float>> fetched;

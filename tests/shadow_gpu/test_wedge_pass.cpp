@@ -2,8 +2,10 @@
 #include "../render/scene_fixture.hpp"
 #include "gpu/gl_fixture.hpp"
 
+#include "penumbra/core/file.hpp"
 #include "penumbra/core/jobs.hpp"
 #include "penumbra/ecs/registry.hpp"
+#include "penumbra/gpu/caps.hpp"
 #include "penumbra/pipeline/frame_pipeline.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/instantiate.hpp"
@@ -16,7 +18,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <filesystem>
 
 using namespace penumbra;
 
@@ -101,6 +105,77 @@ TEST_F(WedgePassTest, GpuMatchesCpuSpecificationPerPixel) {
     }
     auto color = rig->renderer->read_color();
     (void)write_png(test::scratch_dir() / "wedge_scene.png", color);
+}
+
+constexpr const char* kDepthFetch = "GL_ARM_shader_framebuffer_fetch_depth_stencil";
+
+TEST_F(WedgePassTest, DepthFetchFollowsTheDriverAndTheSwitches) {
+    auto rig = make({0.3f, 2, true}, 96, 72);
+    ASSERT_TRUE(rig);
+    const bool offered = gpu::has_extension(kDepthFetch);
+    std::printf("[ wedges ] %s %s\n", kDepthFetch, offered ? "offered" : "not offered");
+    auto fetches = [&](shadow::WedgePassOptions o) {
+        EXPECT_TRUE(
+            rig->frame->set_method({.kind = shadow::MethodKind::Wedges}, {.wedge_pass = o}));
+        frame(*rig);
+        auto* pass = dynamic_cast<shadow::WedgeLiPass*>(rig->renderer->visibility_pass());
+        EXPECT_NE(pass, nullptr);
+        return pass && pass->depth_fetch();
+    };
+    EXPECT_EQ(fetches({}), offered);
+    EXPECT_FALSE(fetches({.depth_fetch = false}));
+    EXPECT_EQ(fetches({.split_hard = true}), offered);
+    EXPECT_FALSE(fetches({.split_hard = true, .gate = true})); // the gate needs early tests
+}
+
+TEST_F(WedgePassTest, ADepthFetchingShaderTheDriverRefusesFallsBackToTheCopy) {
+    if (!gpu::has_extension(kDepthFetch)) GTEST_SKIP() << kDepthFetch << " not offered";
+    // The shaders as shipped, but wedge_li.frag fails to compile when it fetches the depth.
+    namespace fs = std::filesystem;
+    const fs::path dir = test::scratch_dir() / "shaders_no_depth_fetch";
+    fs::remove_all(dir);
+    fs::copy(test::content_dir() / "shaders", dir, fs::copy_options::recursive);
+    auto text = file::read_text(dir / "shadow" / "wedge_li.frag");
+    ASSERT_TRUE(text);
+    const size_t eol = text->find('\n');
+    ASSERT_NE(eol, std::string::npos);
+    text->insert(eol + 1, "#if SCENE_DEPTH_FETCH\n#error this driver refuses the fetch\n#endif\n");
+    ASSERT_TRUE(file::write_text(dir / "shadow" / "wedge_li.frag", *text));
+
+    auto li_of = [&](const fs::path& shaders, bool* fetched) {
+        ecs::Registry reg;
+        scene::instantiate(reg, test::make_test_scene({0.3f, 2, true}));
+        render::RendererOptions o;
+        o.width = 96, o.height = 72;
+        o.shader_dirs = {shaders};
+        o.hot_reload = false;
+        auto r = render::Renderer::create(o);
+        EXPECT_TRUE(r) << (r ? "" : r.error().message);
+        std::vector<std::vector<float>> out;
+        if (!r) return out;
+        pipeline::FramePipeline frame(**r);
+        frame.li().mode = shadow::LiMode::PerLight;
+        EXPECT_TRUE(frame.set_method({.kind = shadow::MethodKind::Wedges}));
+        frame.run(reg, jobs_, test::fixture_view(reg, 96, 72));
+        auto* pass = dynamic_cast<shadow::WedgeLiPass*>((*r)->visibility_pass());
+        *fetched = pass && pass->depth_fetch();
+        for (int k = 0; k < 2; ++k)
+            out.push_back((*r)->read_li(k));
+        return out;
+    };
+    bool fetched = true, shipped_fetched = false;
+    const auto refused = li_of(dir, &fetched);
+    const auto shipped = li_of(test::content_dir() / "shaders", &shipped_fetched);
+    EXPECT_FALSE(fetched);
+    EXPECT_TRUE(shipped_fetched);
+    ASSERT_EQ(refused.size(), shipped.size());
+    for (size_t k = 0; k < shipped.size(); ++k) {
+        size_t differ = 0;
+        for (size_t i = 0; i < shipped[k].size(); ++i)
+            differ +=
+                std::bit_cast<uint32_t>(refused[k][i]) != std::bit_cast<uint32_t>(shipped[k][i]);
+        EXPECT_EQ(differ, 0u) << "light " << k;
+    }
 }
 
 TEST_F(WedgePassTest, MixLayerIsTheMeanOfTheLightsWhereTheyAgree) {

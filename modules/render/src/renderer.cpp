@@ -286,6 +286,9 @@ std::vector<float> Renderer::read_depth() const {
 }
 
 std::vector<float> Renderer::read_li(int layer) const {
+    // llvmpipe (Mesa 22.3) can hand back the array while a queued scene still writes it (seen
+    // after LI passes that fetch the depth, with several raster threads): finish first.
+    glFinish();
     std::vector<float> all(size_t(width_) * height_ * kLiLayers);
     glGetTextureImage(li_.id(), 0, GL_RED, GL_FLOAT, GLsizei(all.size() * sizeof(float)),
                       all.data());

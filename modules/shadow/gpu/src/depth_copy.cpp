@@ -30,10 +30,6 @@ void DepthCopy::update(render::FrameContext& ctx, bool fetch) {
     copy_.bind(2);
 }
 
-void DepthCopy::bind(bool fetch) const {
-    if (!fetch && copy_) copy_.bind(2);
-}
-
 std::string scene_depth_define(bool fetch) {
     return fmt::format("SCENE_DEPTH_FETCH {}", int(fetch));
 }

@@ -15,19 +15,37 @@ render::VisibilityMode WedgeLiPass::mode() const {
 Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     // The fragment shader's switches are compiled in (wedge_li.frag): one program per set.
     const bool split = options_.split_hard;
-    // The gate needs early stencil tests, which a depth-fetching shader cannot have.
+    // The gate saves work only with early stencil tests, which a depth-fetching shader cannot
+    // have: with the gate, the copy.
     fetch_ = depth_copy_.fetch(options_.depth_fetch && !(split && options_.gate));
-    const int variant = int(li_.falloff) | int(li_.round) << 1 | int(split) << 2 | int(fetch_) << 3;
-    if (!programs_[variant].valid()) {
-        auto p = shaders.load(
-            fmt::format("wedge_li_{}", variant), {"shadow/wedge.vert", "shadow/wedge_li.frag"},
-            {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
-             fmt::format("WEDGE_ROUND {}", int(li_.round)),
-             fmt::format("WEDGE_CORRECTION_ONLY {}", int(split)), scene_depth_define(fetch_)});
+    auto variant = [&] {
+        return int(li_.falloff) | int(li_.round) << 1 | int(split) << 2 | int(fetch_) << 3;
+    };
+    if (!programs_[variant()].valid()) {
+        auto load = [&] {
+            return shaders.load(fmt::format("wedge_li_{}", variant()),
+                                {"shadow/wedge.vert", "shadow/wedge_li.frag"},
+                                {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
+                                 fmt::format("WEDGE_ROUND {}", int(li_.round)),
+                                 fmt::format("WEDGE_CORRECTION_ONLY {}", int(split)),
+                                 scene_depth_define(fetch_)});
+        };
+        auto p = load();
+        if (!p && fetch_) {
+            // A driver may list the extension and still refuse the shader: the copy, for good.
+            log::warn("shadow", "wedges: the depth-fetching shader failed, using a depth copy: {}",
+                      p.error().message);
+            depth_copy_.refuse_fetch();
+            fetch_ = false;
+            if (programs_[variant()].valid())
+                p = programs_[variant()];
+            else
+                p = load();
+        }
         if (!p) return p.error();
-        programs_[variant] = *p;
+        programs_[variant()] = *p;
     }
-    program_ = programs_[variant];
+    program_ = programs_[variant()];
     if (quad_program_.valid()) return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
     if (!q) return q.error();
@@ -90,8 +108,8 @@ void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& 
     }
     glDisable(GL_STENCIL_TEST);
     if (r.near_count) {
-        // Back faces, no depth test: one fragment per pixel whose ray leaves the hull. (ALWAYS
-        // rather than disabled, so a depth-fetching shader still has the depth buffer bound.)
+        // Back faces, no depth test: one fragment per pixel whose ray leaves the hull. ALWAYS
+        // rather than disabled: llvmpipe hands gl_LastFragDepthARM garbage without a depth test.
         glDepthFunc(GL_ALWAYS);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);

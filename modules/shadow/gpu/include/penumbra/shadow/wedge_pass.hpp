@@ -32,7 +32,8 @@ struct WedgePassOptions {
     // point (marked in the stencil by a trivial pass), §5's depth-bounds culling in stencil form.
     bool gate = false;
     // Fragments read the scene depth from the depth buffer itself where the driver allows it
-    // (DepthCopy): no copy and no texture fetch, but late depth tests. Ignored with the gate.
+    // (DepthCopy): no copy and no texture fetch, but late depth tests. Not with the gate, which
+    // needs early stencil tests to save anything.
     bool depth_fetch = true;
 };
 
@@ -45,6 +46,8 @@ public:
     void execute(render::FrameContext& ctx) override;
     double upload_ms() const { return upload_ms_; }
     WedgePassOptions& options() { return options_; }
+    // Whether the last frame's program read the depth buffer itself (DepthCopy::fetch).
+    bool depth_fetch() const { return fetch_; }
 
 private:
     Status ensure_programs(gpu::ShaderLibrary& shaders);
