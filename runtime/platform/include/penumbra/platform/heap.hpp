@@ -1,7 +1,8 @@
 // The process heap's policy for a program that renders frame after frame. By default glibc
 // returns freed memory at the top of the heap to the OS (trim) and serves large blocks with
-// mmap/munmap, so a driver that allocates and frees the same big buffers every draw (Mesa's
-// llvmpipe: vertex shader outputs per draw call) faults every page of them back in, every frame.
+// mmap/munmap, so a driver that allocates and frees big blocks every frame (Mesa's llvmpipe:
+// the page faults come from its JIT code and its rasterizer) faults their pages in again, every
+// frame.
 // Keeping freed memory in the process trades resident size (at most the thresholds) for that.
 #pragma once
 
