@@ -151,7 +151,7 @@ protected:
         // Read from a copy (a texture fetch after early depth tests) instead of the depth
         // buffer itself (DepthCopy), the scene depth is the same and so is every pixel's LI,
         // unrounded too (a depth off by an ulp would show there).
-        if (!gpu::has_extension("GL_ARM_shader_framebuffer_fetch_depth_stencil"))
+        if (!gpu::has_extension(shadow::kDepthFetchExtension))
             std::printf("[ robustness ] no depth fetch here: both runs read the copy\n");
         const bool round = frame.li().round;
         frame.li().round = false;

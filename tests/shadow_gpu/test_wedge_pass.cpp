@@ -107,7 +107,7 @@ TEST_F(WedgePassTest, GpuMatchesCpuSpecificationPerPixel) {
     (void)write_png(test::scratch_dir() / "wedge_scene.png", color);
 }
 
-constexpr const char* kDepthFetch = "GL_ARM_shader_framebuffer_fetch_depth_stencil";
+constexpr const char* kDepthFetch = shadow::kDepthFetchExtension;
 
 TEST_F(WedgePassTest, DepthFetchFollowsTheDriverAndTheSwitches) {
     auto rig = make({0.3f, 2, true}, 96, 72);

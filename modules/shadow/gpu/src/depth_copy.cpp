@@ -9,8 +9,7 @@ namespace penumbra::shadow {
 
 bool DepthCopy::fetch(bool want) {
     if (!want) return false;
-    if (!supported_)
-        supported_ = gpu::has_extension("GL_ARM_shader_framebuffer_fetch_depth_stencil");
+    if (!supported_) supported_ = gpu::has_extension(kDepthFetchExtension);
     return *supported_;
 }
 

@@ -16,6 +16,9 @@
 
 namespace penumbra::shadow {
 
+// The extension that lets a fragment read the depth buffer it is tested against.
+inline constexpr const char* kDepthFetchExtension = "GL_ARM_shader_framebuffer_fetch_depth_stencil";
+
 class DepthCopy {
 public:
     // Whether fragments fetch the depth (asked of the current context once), given `want`.
