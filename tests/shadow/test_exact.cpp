@@ -261,7 +261,7 @@ TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
     ExactHulls hulls;
-    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, false, hulls);
     ASSERT_EQ(hulls.boxes.size(), 2 * s.edges.size());
     EXPECT_GT(hulls.far_indices.size(), 0u);
     int checked = 0, outside = 0;
@@ -280,8 +280,8 @@ TEST(ExactHulls, RegionBoxesHoldEveryPointTheirEdgeChanges) {
 }
 
 // Every point where an edge changes a sample's count lies inside one of the convex pieces the
-// list pass rasterizes for it (its influence hull cut to the receivers' box and to the dihedral
-// pieces): the pieces, not only their boxes, are conservative.
+// list pass rasterizes for it (its influence hull cut to the receivers' box, whole or cut to the
+// dihedral pieces): the pieces, not only their boxes, are conservative.
 // The hulls' pieces as planes: triangles grouped by the vertex range append_hull gave each
 // (pieces share none); slivers' planes are left out (they mean nothing).
 struct Piece {
@@ -325,16 +325,17 @@ std::vector<Piece> hull_pieces(const ExactHulls& hulls, glm::vec3 lo, glm::vec3 
     return pieces;
 }
 
-class ExactPieces : public ::testing::TestWithParam<ShadowLight> {};
+// A light, and whether the hulls are cut to their dihedral pieces.
+class ExactPieces : public ::testing::TestWithParam<std::tuple<ShadowLight, bool>> {};
 
 TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
     Scene s;
     add_torus_and_sphere(s);
-    const ShadowLight light = GetParam();
+    const auto [light, dihedral] = GetParam();
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
     ExactHulls hulls;
-    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
+    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, dihedral, hulls);
     const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
     std::vector<bool> unbounded(s.edges.size(), false);
     for (uint32_t e : hulls.unbounded)
@@ -375,11 +376,11 @@ TEST_P(ExactPieces, HoldEveryPointTheirEdgeChanges) {
 TEST_P(ExactPieces, ListPassCountsEachEdgeOnce) {
     Scene s;
     add_torus_and_sphere(s);
-    const ShadowLight light = GetParam();
+    const auto [light, dihedral] = GetParam();
     s.build(light);
     const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f);
     ExactHulls hulls;
-    build_exact_hulls(s.edges, light, lo, hi, glm::vec3(4.0f, 5.0f, 6.0f), 0.1f, hulls);
+    build_exact_hulls(s.edges, light, lo, hi, glm::vec3(4.0f, 5.0f, 6.0f), 0.1f, dihedral, hulls);
     const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
     // 0: the segment misses the piece; 1: it enters it before p; -1: the eye is inside.
     auto entered = [](const Piece& pc, glm::dvec3 e, glm::dvec3 p) {
@@ -426,16 +427,18 @@ TEST_P(ExactPieces, ListPassCountsEachEdgeOnce) {
             }
         }
     EXPECT_GT(checked, 1000);
-    EXPECT_GT(crossed_both, 0); // the case the facing is for
+    if (dihedral) EXPECT_GT(crossed_both, 0); // the case the facing is for
     EXPECT_EQ(wrong, 0) << "of " << checked;
 }
 
 // A light high above, and one just above the sphere and the torus (wide influence wedges, cut
 // twice). Both have edges whose line passes through the light, whose piece is their box cut to
 // the pyramid around their cone.
-INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
-                         ::testing::Values(ShadowLight{{-0.5f, 4.5f, 0.8f}, 0.8f},
-                                           ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}));
+INSTANTIATE_TEST_SUITE_P(
+    ExactHulls, ExactPieces,
+    ::testing::Combine(::testing::Values(ShadowLight{{-0.5f, 4.5f, 0.8f}, 0.8f},
+                                         ShadowLight{{1.2f, 2.0f, 1.0f}, 0.5f}),
+                       ::testing::Bool()));
 
 // An edge whose line passes through the light: every point of its region (an edge point e, a
 // light point l, p = e + t(e - l)) inside the receivers' box where the edge is a silhouette lies
@@ -443,53 +446,56 @@ INSTANTIATE_TEST_SUITE_P(ExactHulls, ExactPieces,
 // pieces. Sampled on the region itself, its rim included (l on the sphere's silhouette from e),
 // where a cone too narrow would show.
 TEST(ExactHulls, ThroughLightPiecesHoldTheirWholeRegion) {
-    Scene s;
-    add_torus_and_sphere(s);
-    const ShadowLight light{{1.2f, 2.0f, 1.0f}, 0.5f};
-    s.build(light);
-    const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
-    ExactHulls hulls;
-    build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, hulls);
-    const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    int edges = 0, checked = 0, outside = 0;
-    Wedge w;
-    for (size_t e = 0; e < s.edges.size(); ++e) {
-        const glm::vec3 a(s.edges[e].a), b(s.edges[e].b);
-        if (exact_influence_wedge(a, b, light, w)) continue; // a regular piece
-        bool has_piece = false;
-        for (const Piece& pc : pieces)
-            has_piece = has_piece || pc.edge == e;
-        if (!has_piece) continue; // kept as a rectangle
-        ++edges;
-        for (int k = 0; k < 2000; ++k) {
-            const glm::vec3 q = a + u01(rng) * (b - a);
-            // A light point on the sphere's silhouette seen from q (k even: the line from it
-            // through q is tangent to the sphere, the cone's rim) or anywhere on the sphere.
-            const glm::vec3 axis = glm::normalize(q - light.centre);
-            const float c = light.radius / glm::length(q - light.centre);
-            glm::vec3 g =
-                glm::normalize(glm::vec3(u01(rng) - 0.5f, u01(rng) - 0.5f, u01(rng) - 0.5f));
-            if (k % 2 == 0)
-                g = c * axis +
-                    std::sqrt(1.0f - c * c) * glm::normalize(g - glm::dot(g, axis) * axis);
-            const glm::vec3 l = light.centre + light.radius * g;
-            const glm::vec3 p = q + (8.0f * u01(rng)) * (q - l);
-            if (!glm::all(glm::lessThanEqual(lo, p)) || !glm::all(glm::lessThanEqual(p, hi)))
-                continue;
-            const int kp = edge_k(s.edges[e], light, p);
-            if (kp == 0) continue; // not a silhouette from p: no piece need hold it
-            ++checked;
-            bool inside = false;
+    for (bool dihedral : {false, true}) {
+        SCOPED_TRACE(dihedral ? "dihedral pieces" : "whole hulls");
+        Scene s;
+        add_torus_and_sphere(s);
+        const ShadowLight light{{1.2f, 2.0f, 1.0f}, 0.5f};
+        s.build(light);
+        const glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 2.0f, 3.0f), eye(4.0f, 5.0f, 6.0f);
+        ExactHulls hulls;
+        build_exact_hulls(s.edges, light, lo, hi, eye, 0.1f, dihedral, hulls);
+        const std::vector<Piece> pieces = hull_pieces(hulls, lo, hi);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+        int edges = 0, checked = 0, outside = 0;
+        Wedge w;
+        for (size_t e = 0; e < s.edges.size(); ++e) {
+            const glm::vec3 a(s.edges[e].a), b(s.edges[e].b);
+            if (exact_influence_wedge(a, b, light, w)) continue; // a regular piece
+            bool has_piece = false;
             for (const Piece& pc : pieces)
-                inside = inside || (pc.edge == e && pc.counts(kp) && pc.holds(p, 1e-4));
-            outside += !inside;
+                has_piece = has_piece || pc.edge == e;
+            if (!has_piece) continue; // kept as a rectangle
+            ++edges;
+            for (int k = 0; k < 2000; ++k) {
+                const glm::vec3 q = a + u01(rng) * (b - a);
+                // A light point on the sphere's silhouette seen from q (k even: the line from it
+                // through q is tangent to the sphere, the cone's rim) or anywhere on the sphere.
+                const glm::vec3 axis = glm::normalize(q - light.centre);
+                const float c = light.radius / glm::length(q - light.centre);
+                glm::vec3 g =
+                    glm::normalize(glm::vec3(u01(rng) - 0.5f, u01(rng) - 0.5f, u01(rng) - 0.5f));
+                if (k % 2 == 0)
+                    g = c * axis +
+                        std::sqrt(1.0f - c * c) * glm::normalize(g - glm::dot(g, axis) * axis);
+                const glm::vec3 l = light.centre + light.radius * g;
+                const glm::vec3 p = q + (8.0f * u01(rng)) * (q - l);
+                if (!glm::all(glm::lessThanEqual(lo, p)) || !glm::all(glm::lessThanEqual(p, hi)))
+                    continue;
+                const int kp = edge_k(s.edges[e], light, p);
+                if (kp == 0) continue; // not a silhouette from p: no piece need hold it
+                ++checked;
+                bool inside = false;
+                for (const Piece& pc : pieces)
+                    inside = inside || (pc.edge == e && pc.counts(kp) && pc.holds(p, 1e-4));
+                outside += !inside;
+            }
         }
+        EXPECT_GT(edges, 20);
+        EXPECT_GT(checked, 1000); // most of the cone has k = 0
+        EXPECT_EQ(outside, 0) << "of " << checked;
     }
-    EXPECT_GT(edges, 20);
-    EXPECT_GT(checked, 1000); // most of the cone has k = 0
-    EXPECT_EQ(outside, 0) << "of " << checked;
 }
 
 } // namespace

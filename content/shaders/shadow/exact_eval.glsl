@@ -44,41 +44,21 @@ float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 struct ProjectedEdge {
     vec2 x0, x1;
     float o;       // sign of cross2(x0, x1)
-    int delta;     // the change of D for samples behind the edge
+    int k;         // beta_fwd - beta_back: which triangle faces away from p
+    int delta;     // the change of D for samples behind the edge (-k o)
     bool full;     // both ends outside the disk: a full chord
     float line_distance;
 };
 
-// One entry of a pixel's list: the edge as projected there, so the resolve need not fetch and
-// project it again. Five words, since llvmpipe stores and loads them one lane and word at a
-// time: `link` holds the next node in its low 31 bits (kExactEnd ends the list) and in bit 31
-// the sign of k (the facing); o and `full` follow from x0 and x1, as exact_project made them.
-const uint kExactEnd = 0x7fffffffu;
+// One entry of a pixel's list: the edge's index in the light's edges and the next node
+// (kExactEnd ends the list). Two words: llvmpipe stores each word of a node in its own loop over
+// the lanes, run for every fragment whether or not it pushes, so the resolve projects the edge
+// again instead of reading its projection from here.
+const uint kExactEnd = 0xffffffffu;
 struct ExactNode {
-    vec4 x; // x0, x1
+    uint edge;
     uint link;
 };
-
-ExactNode exact_node(ProjectedEdge q, uint next) {
-    // delta = -k o, so k < 0 exactly where delta and o have the same sign.
-    bool k_negative = (q.delta > 0) == (q.o > 0.0);
-    return ExactNode(vec4(q.x0, q.x1), (next & kExactEnd) | (k_negative ? 0x80000000u : 0u));
-}
-
-uint exact_next(ExactNode n) { return n.link & kExactEnd; }
-
-ProjectedEdge exact_unpack(ExactNode n) {
-    ProjectedEdge q;
-    q.x0 = n.x.xy;
-    q.x1 = n.x.zw;
-    float c = cross2(q.x0, q.x1);
-    q.o = c > 0.0 ? 1.0 : -1.0;
-    int k = (n.link & 0x80000000u) != 0u ? -1 : 1;
-    q.delta = -k * int(q.o);
-    q.full = dot(q.x0, q.x0) > 1.0 && dot(q.x1, q.x1) > 1.0;
-    q.line_distance = abs(c) / length(q.x1 - q.x0);
-    return q;
-}
 
 // False when the edge changes no sample's count at p: not a silhouette from p (k = 0), not
 // between p and the light, or its projection misses the light.
@@ -112,6 +92,7 @@ bool exact_project(ExactEdge e, vec3 p, LightFrame f, out ProjectedEdge q) {
     float c = cross2(q.x0, q.x1);
     if (c == 0.0) return false; // its plane holds the axis: a measure-zero set of samples
     q.o = c > 0.0 ? 1.0 : -1.0;
+    q.k = k;
     q.delta = -k * int(q.o);
     q.full = dot(q.x0, q.x0) > 1.0 && dot(q.x1, q.x1) > 1.0;
     q.line_distance = abs(c) / sqrt(len2);

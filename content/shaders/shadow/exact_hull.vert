@@ -14,12 +14,14 @@ layout(location = 1) in uint a_edge;
 layout(location = 2) in uint a_facing; // the k this piece is for: 0 any, 1 for +1, 2 for -1
 
 flat out ExactEdge v_edge;
+flat out uint v_edge_index;
 flat out vec4 v_light;
 flat out mat4 v_window_to_world;
 flat out int v_k;
 
 void main() {
     v_edge = edges[u_edge_first + a_edge];
+    v_edge_index = a_edge;
     v_light = u_light;
     v_window_to_world = window_to_world();
     v_k = a_facing == 1u ? 1 : a_facing == 2u ? -1 : 0;

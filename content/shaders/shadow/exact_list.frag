@@ -1,10 +1,11 @@
 #version 450 core
 // The exact method's list pass: a hull fragment whose scene point the edge can change a light
-// sample's count at (exact_project) pushes the edge, as projected there, onto the pixel's list,
-// a linked list through one atomic counter (Yang et al.'s per-pixel lists). Convex hulls give
-// each pixel one fragment per edge: front faces in front of the scene point, or back faces
-// behind it where the eye may be inside; edges without a hull, a rectangle at their box's far
-// depth.
+// sample's count at (exact_project) pushes the edge's index onto the pixel's list, a linked list
+// through one atomic counter (Yang et al.'s per-pixel lists). A convex hull gives each pixel one
+// fragment per edge: front faces in front of the scene point, or back faces behind it where the
+// eye may be inside; edges without a hull, a rectangle at their box's far depth. Hulls cut to
+// their two dihedral pieces (BuildSettings::exact_dihedral_pieces) may give two, and each piece
+// keeps only the points of its own k.
 #include "../frame.glsl"
 #include "exact_eval.glsl"
 
@@ -19,6 +20,7 @@ layout(std430, binding = 8) coherent buffer Nodes {
     ExactNode nodes[];
 };
 flat in ExactEdge v_edge;
+flat in uint v_edge_index; // in the light's edges
 flat in vec4 v_light; // centre, radius
 flat in mat4 v_window_to_world;
 flat in int v_k; // 0: any k
@@ -28,17 +30,11 @@ void main() {
     float depth = texelFetch(u_scene_depth, px, 0).r;
     if (depth <= 0.0) return;
     vec3 p = exact_point(v_window_to_world, gl_FragCoord.xy, depth);
-    // The cheap test first: most hull fragments lie where the edge is no silhouette.
-    const float eps = -kExactBehind * distance(v_light.xyz, p);
-    // A piece of a hull cut at the dihedral planes counts only the points of its own k: a ray
-    // may cross both pieces before the point.
-    int k = int(dot(v_edge.plane_fwd.xyz, p) + v_edge.plane_fwd.w < eps) -
-            int(dot(v_edge.plane_back.xyz, p) + v_edge.plane_back.w < eps);
-    if (k == 0 || (v_k != 0 && k != v_k)) return;
     LightFrame f;
     ProjectedEdge q;
     if (!light_frame(p, v_light, f) || !exact_project(v_edge, p, f, q)) return;
+    if (v_k != 0 && q.k != v_k) return;
     uint node = atomicAdd(count, 1u);
     if (node >= capacity) return; // still counted: the pass grows the store next frame
-    nodes[node] = exact_node(q, imageAtomicExchange(u_heads, px, node));
+    nodes[node] = ExactNode(v_edge_index, imageAtomicExchange(u_heads, px, node));
 }

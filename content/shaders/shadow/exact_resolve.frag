@@ -157,10 +157,10 @@ void main() {
             c2[i] = (h & 4) != 0 ? ~0u : 0u;
             c3[i] = (h & 8) != 0 ? ~0u : 0u;
         }
-        for (uint n = head & kExactEnd; n != kExactEnd && n < capacity;) {
+        for (uint n = head; n != kExactEnd && n < capacity;) {
             ExactNode node = nodes[n];
-            count_projected(exact_unpack(node));
-            n = exact_next(node);
+            count_edge(edges[u_edge_first + node.edge], p, f);
+            n = node.link;
         }
         for (uint i = 0u; i < u_unbounded_count; ++i)
             count_edge(edges[u_edge_first + unbounded[u_unbounded_first + i]], p, f);

@@ -146,6 +146,9 @@ int main(int argc, char** argv) {
                  "not from the depth buffer itself (framebuffer fetch, where the driver has it)");
     cli.add_flag("--exact-whole-quads", opt.exact_whole_quads,
                  "exact: count the hard part with the quads whole, not cut to the receivers' box");
+    cli.add_flag("--exact-dihedral-pieces", opt.exact_dihedral_pieces,
+                 "exact: list pass hulls cut to the two dihedral pieces of each edge (fewer "
+                 "fragments, four times the triangles)");
     cli.add_flag("--li-half", opt.li_half,
                  "the visibility pass at half resolution, upsampled by nearest depth (any method)");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");

@@ -64,6 +64,7 @@ RunSpec base_spec(const Options& opt) {
                     .depth_fetch = !opt.li_depth_copy};
     s.li_half = opt.li_half;
     s.exact_clip_quads = !opt.exact_whole_quads;
+    s.exact_dihedral_pieces = opt.exact_dihedral_pieces;
     s.debug_wedges = opt.debug_wedges;
     s.debug_li = opt.debug_li;
     return s;

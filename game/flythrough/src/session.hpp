@@ -39,6 +39,7 @@ struct RunSpec {
     bool falloff = false;
     shadow::WedgePassOptions wedge_pass; // the LI pass's fill switches
     bool exact_clip_quads = true;        // MethodOptions::exact_clip_quads
+    bool exact_dihedral_pieces = false;  // MethodOptions::exact_dihedral_pieces
     bool li_half = false;                // RendererOptions::half_res_visibility
     bool debug_wedges = false, debug_li = false;
     bool thumbnails = true;

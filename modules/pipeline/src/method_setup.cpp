@@ -53,6 +53,7 @@ Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::Shado
     build.build_wedges = method.kind == MethodKind::Wedges || method.kind == MethodKind::Exact;
     build.build_exact = method.kind == MethodKind::Exact;
     build.clip_quads = method.kind == MethodKind::Exact && options.exact_clip_quads;
+    build.exact_dihedral_pieces = options.exact_dihedral_pieces;
     build.build_volumes = method.kind == MethodKind::Hard;
     switch (method.kind) {
     case MethodKind::Wedges:

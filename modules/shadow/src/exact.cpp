@@ -520,11 +520,25 @@ void append_dihedral_pieces(const WedgeHull& hull, const GpuExactEdge& e, float 
     }
 }
 
+// The edge's region as the list pass draws it: the hull whole, or its dihedral pieces. Whole, a
+// convex hull gives each pixel one fragment per edge; the pieces hold fewer points but cost
+// about four times the triangles, and llvmpipe pays per triangle more than per fragment.
+void append_region(const WedgeHull& hull, const GpuExactEdge& e, float margin, uint32_t edge,
+                   bool dihedral_pieces, std::vector<GpuWedgeVertex>& vertices,
+                   std::vector<uint32_t>& indices, glm::vec3& lo, glm::vec3& hi) {
+    if (dihedral_pieces) {
+        append_dihedral_pieces(hull, e, margin, edge, vertices, indices, lo, hi);
+        return;
+    }
+    append_hull(hull, edge, kAnyFacing, vertices, indices);
+    grow_box(hull, lo, hi);
+}
+
 } // namespace
 
 void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
                        glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
-                       float near_radius, ExactHulls& out) {
+                       float near_radius, bool dihedral_pieces, ExactHulls& out) {
     Wedge w;
     WedgeHull hull;
     // Planes moved outwards by this much: points on a triangle's own plane (its surface) stay in.
@@ -541,8 +555,8 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
                 for (const glm::vec4& f : faces)
                     near = near && plane_at(f, eye) <= near_radius;
                 glm::vec3 box_lo(INFINITY), box_hi(-INFINITY);
-                append_dihedral_pieces(hull, e, margin, uint32_t(i), out.vertices,
-                                       near ? out.near_indices : out.far_indices, box_lo, box_hi);
+                append_region(hull, e, margin, uint32_t(i), dihedral_pieces, out.vertices,
+                              near ? out.near_indices : out.far_indices, box_lo, box_hi);
                 out.boxes.insert(out.boxes.end(),
                                  {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
                 continue;
@@ -559,7 +573,8 @@ void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& l
             plane_at(w.front, eye) <= near_radius && plane_at(w.back, eye) <= near_radius &&
             plane_at(w.left, eye) <= near_radius && plane_at(w.right, eye) <= near_radius;
         std::vector<uint32_t>& idx = near ? out.near_indices : out.far_indices;
-        append_dihedral_pieces(hull, e, margin, uint32_t(i), out.vertices, idx, box_lo, box_hi);
+        append_region(hull, e, margin, uint32_t(i), dihedral_pieces, out.vertices, idx, box_lo,
+                      box_hi);
         out.boxes.insert(out.boxes.end(), {glm::vec4(box_lo, 0.0f), glm::vec4(box_hi, 0.0f)});
     }
 }

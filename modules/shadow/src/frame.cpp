@@ -226,7 +226,8 @@ void run_pair_shadow_job(const PairShadowJob& job) {
     if (st.build_exact) {
         potential_silhouette_edges(adj, caster.positions, *job.planes, job.light, out.exact_edges);
         build_exact_hulls(out.exact_edges, job.light, st.wedges.receivers_min,
-                          st.wedges.receivers_max, job.eye, job.near_radius, out.exact_hulls);
+                          st.wedges.receivers_max, job.eye, job.near_radius,
+                          st.exact_dihedral_pieces, out.exact_hulls);
     }
     out.volume.clear();
     if (st.build_volumes)

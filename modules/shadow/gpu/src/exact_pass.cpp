@@ -42,11 +42,11 @@ std::string pattern_define(int n) {
     return s;
 }
 
-// The list store as the shaders lay it out (std430): count and capacity, padded to the
-// nodes' 16-byte alignment, then ExactNode (x0, x1, link; 20 bytes, a 32-byte stride) each.
-constexpr size_t kNodesHeader = 16;
-constexpr size_t kNodeBytes = 32;
-constexpr uint32_t kMaxNodes = 0x7ffffffe; // a link holds a node's index in 31 bits
+// The list store as the shaders lay it out (std430): count, capacity and a pad word, then
+// ExactNode (edge, link; 8 bytes) each.
+constexpr size_t kNodesHeader = 12;
+constexpr size_t kNodeBytes = 8;
+constexpr uint32_t kMaxNodes = 0x7ffffffe; // far below the lists' end marker, ~0u
 
 } // namespace
 

@@ -23,7 +23,8 @@ struct MethodOptions {
     shadow::PcssOptions pcss = {};            // pcss's parameters (li_mode replaced by li().mode)
     shadow::WedgePassOptions wedge_pass = {}; // the wedges' fill switches
     shadow::ExactPassOptions exact_pass = {}; // exact's list store
-    bool exact_clip_quads = true; // exact's hard count from quads cut to the receivers' box
+    bool exact_clip_quads = true;       // exact's hard count from quads cut to the receivers' box
+    bool exact_dihedral_pieces = false; // exact's hulls cut to their dihedral pieces
     bool lit_li = false; // none: still fill every LI layer with 255 (LI dumps read "fully lit")
 };
 

@@ -102,11 +102,12 @@ bool exact_influence_wedge(glm::vec3 a, glm::vec3 b, const ShadowLight& light, W
 
 // Each potential silhouette edge's influence region, for the exact pass's list pass (one caster
 // seen from one light; edge indices local to `edges`):
-//  - the region inside the receivers' box as triangles: the influence wedge's hull cut to the box
-//    and to the two dihedral pieces where the edge's k is not 0 ({fwd(p) < 0 <= back(p)} and the
-//    reverse). An edge whose line passes through the light gets its region box cut to a square
-//    pyramid around the cone from its end that holds its region (exact.cpp: through_light_hull),
-//    uncut by the dihedral planes. Hulls the eye may be inside (within near_radius of every
+//  - the region inside the receivers' box as triangles: the influence wedge's hull cut to the box,
+//    whole (one convex hull per edge, kAnyFacing), or with `dihedral_pieces` cut to the two
+//    pieces where the edge's k is not 0 ({fwd(p) < 0 <= back(p)} and the reverse), each
+//    vertex's `facing` the k its piece is for. An edge whose line passes through the light gets
+//    its region box cut to a square pyramid around the cone from its end that holds its region
+//    (exact.cpp: through_light_hull). Hulls the eye may be inside (within near_radius of every
 //    plane) go to near_indices, drawn with back faces behind the scene point; edges with no
 //    bounded hull to `unbounded`.
 //  - a world box of that region per edge (boxes[2i], boxes[2i + 1]: min and max; min.w = 1 where
@@ -128,7 +129,7 @@ struct ExactHulls {
 
 void build_exact_hulls(std::span<const GpuExactEdge> edges, const ShadowLight& light,
                        glm::vec3 receivers_min, glm::vec3 receivers_max, glm::vec3 eye,
-                       float near_radius, ExactHulls& out);
+                       float near_radius, bool dihedral_pieces, ExactHulls& out);
 
 // A world box of an edge's influence region inside the receivers' box without its hull (for the
 // edges exact_influence_wedge cannot bound): every point y + t(y - q) in the box has t <= T =

@@ -47,6 +47,10 @@ struct BuildSettings {
     // fill. The exact method's hard count is raster only; the wedges' split_hard needs the
     // quads whole, since its shader's analytic crossing must agree with their coverage.
     bool clip_quads = false;
+    // exact's influence hulls cut to their two dihedral pieces (build_exact_hulls): fewer list
+    // fragments, about four times the triangles. Off: on llvmpipe the triangles cost more
+    // (shadow/gpu/README.md "ExactLiPass").
+    bool exact_dihedral_pieces = false;
     // The plain silhouette pass (loops and a map) instead of the fast one: same result, slower.
     bool reference_silhouettes = false;
     bool parallel = true; // jobs on the job system; off: inline on the calling thread
