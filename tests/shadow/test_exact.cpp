@@ -427,7 +427,9 @@ TEST_P(ExactPieces, ListPassCountsEachEdgeOnce) {
             }
         }
     EXPECT_GT(checked, 1000);
-    if (dihedral) EXPECT_GT(crossed_both, 0); // the case the facing is for
+    if (dihedral) {
+        EXPECT_GT(crossed_both, 0); // the case the facing is for
+    }
     EXPECT_EQ(wrong, 0) << "of " << checked;
 }
 

@@ -1,6 +1,6 @@
 penumbra_test(shadow_gpu
   SOURCES test_wedge_pass.cpp test_reference_passes.cpp test_analytic_row.cpp test_robustness.cpp
-          test_exact_pass.cpp
+          test_exact_pass.cpp test_hull_faces.cpp
           ../render/scene_fixture.cpp
   DEPS penumbra::pipeline penumbra_gl_testing
   LABELS gl)

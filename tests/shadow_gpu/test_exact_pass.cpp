@@ -34,7 +34,7 @@ protected:
     };
 
     std::unique_ptr<Rig> make(test::FixtureOptions fo, int w, int h, const char* method,
-                              shadow::ExactPassOptions exact = {}) {
+                              pipeline::MethodOptions options = {}) {
         auto rig = std::make_unique<Rig>();
         scene::instantiate(rig->reg, test::make_test_scene(fo));
         rig->renderer = test::fixture_renderer(w, h);
@@ -43,7 +43,7 @@ protected:
         rig->frame->li().mode = shadow::LiMode::Both;
         auto m = shadow::parse_shadow_method(method);
         EXPECT_TRUE(m);
-        EXPECT_TRUE(rig->frame->set_method(*m, {.exact_pass = exact}));
+        EXPECT_TRUE(rig->frame->set_method(*m, options));
         rig->view = test::fixture_view(rig->reg, w, h);
         rig->w = w, rig->h = h;
         return rig;
@@ -152,7 +152,7 @@ TEST_F(ExactPassTest, MixIsTheMeanOfTheLights) {
 // A list store too small for the frame loses edges that frame, says so, and is big enough the
 // next: the second frame is the image of a store that never overflowed.
 TEST_F(ExactPassTest, AnOverflowingListStoreGrows) {
-    auto small = make({0.4f, 2, true}, 128, 96, "exact", {.initial_nodes = 64});
+    auto small = make({0.4f, 2, true}, 128, 96, "exact", {.exact_pass = {.initial_nodes = 64}});
     auto normal = make({0.4f, 2, true}, 128, 96, "exact");
     ASSERT_TRUE(small && normal);
     run(*small);
@@ -171,6 +171,52 @@ TEST_F(ExactPassTest, AnOverflowingListStoreGrows) {
     for (size_t i = 0; i < first.size(); ++i)
         lost += std::abs(first[i] - b0[i]) > 0.5f;
     EXPECT_GT(lost, 0u) << "64 nodes should not have been enough";
+}
+
+// The far hulls by their front faces, by their back faces, chosen by measurement, and the hulls
+// cut to their dihedral pieces: each pixel's list holds the same edges every way, so the image
+// is the same bit for bit.
+TEST_F(ExactPassTest, HullFacesAndPiecesGiveTheSameImage) {
+    using shadow::HullFaces;
+    const test::FixtureOptions fo{0.4f, 2, true};
+    auto front = make(fo, 128, 96, "exact", {.exact_pass = {.far_faces = HullFaces::Front}});
+    auto back = make(fo, 128, 96, "exact", {.exact_pass = {.far_faces = HullFaces::Back}});
+    auto adaptive = make(fo, 128, 96, "exact");
+    auto pieces =
+        make(fo, 128, 96, "exact",
+             {.exact_pass = {.far_faces = HullFaces::Front}, .exact_dihedral_pieces = true});
+    ASSERT_TRUE(front && back && adaptive && pieces);
+    auto back_faces = [](Rig& rig) {
+        return static_cast<const shadow::ExactLiPass*>(rig.renderer->visibility_pass())
+            ->stats()
+            .back_faces;
+    };
+    // The adaptive choice measures the front faces first, then the back faces.
+    std::vector<uint32_t> drawn;
+    for (Rig* rig : {front.get(), back.get(), pieces.get()})
+        run(*rig);
+    for (int frame = 0; frame < 3; ++frame) {
+        run(*adaptive);
+        drawn.push_back(back_faces(*adaptive));
+    }
+    EXPECT_EQ(drawn[0], 0u);
+    EXPECT_EQ(drawn[1], 3u); // both lights
+    EXPECT_EQ(back_faces(*back), 3u);
+    EXPECT_EQ(back_faces(*front), 0u);
+    for (int k = 0; k < 2; ++k) {
+        const auto a = front->renderer->read_li(k);
+        int shadowed = 0;
+        for (float v : a)
+            shadowed += v < 254.5f;
+        EXPECT_GT(shadowed, 100);
+        for (Rig* rig : {back.get(), adaptive.get(), pieces.get()}) {
+            const auto b = rig->renderer->read_li(k);
+            size_t differ = 0;
+            for (size_t i = 0; i < a.size(); ++i)
+                differ += a[i] != b[i];
+            EXPECT_EQ(differ, 0u) << "light " << k;
+        }
+    }
 }
 
 } // namespace

@@ -146,6 +146,10 @@ int main(int argc, char** argv) {
                  "not from the depth buffer itself (framebuffer fetch, where the driver has it)");
     cli.add_flag("--exact-whole-quads", opt.exact_whole_quads,
                  "exact: count the hard part with the quads whole, not cut to the receivers' box");
+    cli.add_option("--exact-faces", opt.exact_faces,
+                   "exact: the far influence hulls' faces the list pass draws (the same lists "
+                   "every way): adaptive (the fewer fragments, measured), front, back")
+        ->check(CLI::IsMember({"adaptive", "front", "back"}));
     cli.add_flag("--exact-dihedral-pieces", opt.exact_dihedral_pieces,
                  "exact: list pass hulls cut to the two dihedral pieces of each edge (fewer "
                  "fragments, four times the triangles)");

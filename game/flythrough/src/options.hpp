@@ -42,6 +42,7 @@ struct Options {
     bool li_depth_copy = false;             // off: fragments fetch the depth (DepthCopy)
     bool exact_whole_quads = false;         // exact: quads not cut to the receivers' box
     bool exact_dihedral_pieces = false;     // exact: hulls cut to their dihedral pieces
+    std::string exact_faces = "adaptive";   // exact: far hulls' faces (shadow::HullFaces)
     bool li_half = false;                   // RendererOptions::half_res_visibility
     bool quiet = false;
     bool verbose = false;

@@ -65,6 +65,9 @@ RunSpec base_spec(const Options& opt) {
     s.li_half = opt.li_half;
     s.exact_clip_quads = !opt.exact_whole_quads;
     s.exact_dihedral_pieces = opt.exact_dihedral_pieces;
+    s.exact_faces = opt.exact_faces == "front"  ? shadow::HullFaces::Front
+                    : opt.exact_faces == "back" ? shadow::HullFaces::Back
+                                                : shadow::HullFaces::Adaptive;
     s.debug_wedges = opt.debug_wedges;
     s.debug_li = opt.debug_li;
     return s;

@@ -11,6 +11,7 @@
 #include "penumbra/app/app.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/camera_path.hpp"
+#include "penumbra/shadow/hull_faces.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 
 #include <filesystem>
@@ -40,7 +41,8 @@ struct RunSpec {
     shadow::WedgePassOptions wedge_pass; // the LI pass's fill switches
     bool exact_clip_quads = true;        // MethodOptions::exact_clip_quads
     bool exact_dihedral_pieces = false;  // MethodOptions::exact_dihedral_pieces
-    bool li_half = false;                // RendererOptions::half_res_visibility
+    shadow::HullFaces exact_faces = shadow::HullFaces::Adaptive; // ExactPassOptions::far_faces
+    bool li_half = false; // RendererOptions::half_res_visibility
     bool debug_wedges = false, debug_li = false;
     bool thumbnails = true;
     int thumbnail_width = 192;

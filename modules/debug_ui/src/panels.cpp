@@ -114,6 +114,9 @@ bool shadow_controls_panel(ShadowControls& c) {
     changed |= ImGui::Checkbox("LI half resolution", &c.li_half);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("LI depth copy", &c.li_depth_copy);
+    changed |= ImGui::Combo("exact hull faces", &c.exact_faces, "adaptive\0front\0back\0");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("exact dihedral pieces", &c.exact_pieces);
     changed |= ImGui::SliderFloat("light radius x", &c.radius_scale, 0.0f, 4.0f, "%.2f");
     if (c.light_count_slider)
         changed |= ImGui::SliderInt("lights", &c.light_count, c.min_lights, c.max_lights);

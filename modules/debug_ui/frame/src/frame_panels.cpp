@@ -22,7 +22,12 @@ Status apply_shadow_controls(const ShadowControls& c, pipeline::FramePipeline& f
     frame.set_radius_scale(c.radius_scale);
     const shadow::WedgePassOptions fill{
         .split_hard = c.li_split || c.li_gate, .gate = c.li_gate, .depth_fetch = !c.li_depth_copy};
-    if (auto s = frame.set_method(*method, {.wedge_pass = fill}); !s) return s;
+    const shadow::ExactPassOptions exact{.far_faces = shadow::HullFaces(c.exact_faces)};
+    if (auto s = frame.set_method(
+            *method,
+            {.wedge_pass = fill, .exact_pass = exact, .exact_dihedral_pieces = c.exact_pieces});
+        !s)
+        return s;
     frame.renderer().options().half_res_visibility = c.li_half;
     frame.set_debug_overlay(c.wedge_wireframe, c.silhouettes);
     frame.renderer().set_debug_view(c.li_buffer ? render::DebugView::LiBuffer

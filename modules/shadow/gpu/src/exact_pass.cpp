@@ -156,7 +156,7 @@ void ExactLiPass::hard_count(render::FrameContext& ctx, const LightShadowRange& 
 // Per-pixel lists of the edges that matter there: heads cleared, the store's count reset, the
 // influence hulls rasterized (far ones' front faces against the scene depth, near ones' back
 // faces without it).
-void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange& r) {
+void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange& r, size_t k) {
     const uint32_t empty = ~0u;
     heads_.clear(&empty, GL_RED_INTEGER, GL_UNSIGNED_INT);
     const uint32_t header[2] = {0u, node_capacity_};
@@ -212,12 +212,25 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     glEnable(GL_CULL_FACE);
     if (hull_indices) hull_vao_.bind();
     // An edge matters only at points inside its hull: far hulls' front faces must lie in front
-    // of the scene point, near hulls' back faces (the eye may be inside) behind it.
+    // of the scene point or their back faces behind it (the same fragments inside the hull, other
+    // ones outside it: hull_faces.hpp); near hulls' back faces (the eye may be inside) behind it.
     glEnable(GL_DEPTH_TEST);
     if (r.exact_far_count) {
-        glDepthFunc(GL_GREATER);
-        glCullFace(GL_BACK);
+        const bool back = far_faces_back(k);
+        FaceProbe* probe =
+            k < faces_.size() && options_.far_faces == HullFaces::Adaptive && !faces_[k].pending
+                ? &faces_[k]
+                : nullptr;
+        if (probe) {
+            if (!probe->samples) probe->samples = gpu::Query::create(GL_SAMPLES_PASSED);
+            probe->samples.begin();
+            probe->back = back, probe->pending = true;
+        }
+        glDepthFunc(back ? GL_LESS : GL_GREATER); // reversed-Z: LESS is farther
+        glCullFace(back ? GL_FRONT : GL_BACK);
         draw_indices(r.exact_far_first, r.exact_far_count);
+        if (probe) probe->samples.end();
+        if (back && k < 32) stats_.back_faces |= 1u << k;
     }
     if (r.exact_near_count) {
         glDepthFunc(GL_LESS);
@@ -275,6 +288,21 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     glDisable(GL_BLEND);
 }
 
+// Light k's far hull faces this frame: the option, or the adaptive choice after reading the
+// last measured draw's fragment count (never waiting for it).
+bool ExactLiPass::far_faces_back(size_t k) {
+    if (options_.far_faces != HullFaces::Adaptive) return options_.far_faces == HullFaces::Back;
+    if (k >= faces_.size()) return false;
+    FaceProbe& f = faces_[k];
+    if (f.pending) {
+        if (auto n = f.samples.try_result()) {
+            f.chooser.measured(f.back, *n);
+            f.pending = false;
+        }
+    }
+    return f.chooser.next_back();
+}
+
 // The lists' node count of the light just drawn: past the store's capacity, the lists lost
 // edges this frame (said once) and the store grows for the next.
 void ExactLiPass::check_list_overflow() {
@@ -326,7 +354,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
         hard_count(ctx, r);
-        build_lists(ctx, r);
+        build_lists(ctx, r, k);
         if (k < counted_lights_)
             glCopyNamedBufferSubData(nodes_.id(), light_counts_.id(), 0,
                                      GLintptr(k * sizeof(uint32_t)), sizeof(uint32_t));

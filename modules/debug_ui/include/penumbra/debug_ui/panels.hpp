@@ -59,7 +59,11 @@ struct ShadowControls {
     // RendererOptions::half_res_visibility (every method).
     bool li_split = false, li_gate = false, li_half = false;
     bool li_depth_copy = false; // WedgePassOptions::depth_fetch off
-    float radius_scale = 1.0f;  // multiplies every light's radius
+    // exact's list pass: the far hulls' faces (shadow::HullFaces: 0 adaptive, 1 front, 2 back)
+    // and the hulls cut to their dihedral pieces (BuildSettings::exact_dihedral_pieces).
+    int exact_faces = 0;
+    bool exact_pieces = false;
+    float radius_scale = 1.0f; // multiplies every light's radius
     int light_count = 3;
     int max_lights = 4;
     int min_lights = 1;

@@ -9,16 +9,20 @@
 // (each light clamped on its own, no cross-light subtraction).
 #pragma once
 
+#include "penumbra/core/limits.hpp"
 #include "penumbra/gpu/buffer.hpp"
 #include "penumbra/gpu/framebuffer.hpp"
+#include "penumbra/gpu/query.hpp"
 #include "penumbra/gpu/texture.hpp"
 #include "penumbra/gpu/vertex_array.hpp"
 #include "penumbra/render/render_pass.hpp"
 #include "penumbra/shadow/depth_copy.hpp"
 #include "penumbra/shadow/exact.hpp"
 #include "penumbra/shadow/frame.hpp"
+#include "penumbra/shadow/hull_faces.hpp"
 #include "penumbra/shadow/li_settings.hpp"
 
+#include <array>
 #include <vector>
 
 namespace penumbra::shadow {
@@ -27,6 +31,8 @@ namespace penumbra::shadow {
 struct ExactPassOptions {
     // List nodes to begin with; 0: 8 per pixel. The store grows after a frame that overflows it.
     uint32_t initial_nodes = 0;
+    // The far hulls' faces the list pass draws (hull_faces.hpp): the same lists every way.
+    HullFaces far_faces = HullFaces::Adaptive;
 };
 
 // Per frame: the pass's CPU time and how much its lists hold.
@@ -34,6 +40,7 @@ struct ExactPassStats {
     double upload_ms = 0.0;  // edges, quads, hulls
     size_t edges = 0;        // potential silhouette edges, every light
     uint32_t list_nodes = 0; // the largest light's (pixel, edge) pairs in the previous frame
+    uint32_t back_faces = 0; // bit k: light k's far hulls drawn by their back faces
 };
 
 class ExactLiPass : public render::VisibilityPass {
@@ -50,7 +57,8 @@ private:
     Status ensure_programs(gpu::ShaderLibrary& shaders);
     void upload();
     void hard_count(render::FrameContext& ctx, const LightShadowRange& r);
-    void build_lists(render::FrameContext& ctx, const LightShadowRange& r);
+    void build_lists(render::FrameContext& ctx, const LightShadowRange& r, size_t k);
+    bool far_faces_back(size_t k); // light k's far hulls by their back faces this frame
     void resolve(render::FrameContext& ctx, const LightShadowRange& r, gpu::Framebuffer& target,
                  float scale, float mix_scale);
     void ensure_targets(render::FrameContext& ctx);
@@ -79,6 +87,14 @@ private:
     gpu::Texture hard_;
     gpu::Framebuffer hard_fbo_;
     std::vector<gpu::Framebuffer> both_fbos_; // light k's layer + the mix layer (LiMode::Both)
+    // Per light: the adaptive face choice and the occlusion query of its last measured draw.
+    struct FaceProbe {
+        HullFaceChooser chooser;
+        gpu::Query samples;
+        bool back = false;    // the faces `samples` measured
+        bool pending = false; // issued, result not read yet
+    };
+    std::array<FaceProbe, penumbra::limits::kMaxLights> faces_;
 };
 
 } // namespace penumbra::shadow
