@@ -162,13 +162,18 @@ TEST_F(GameHeadless, ShadowsOffReplayMatchesTheAllLitRun) {
     EXPECT_NEAR(j["position"][2].get<float>(), end.player.position.z, 1e-4f);
 }
 
-TEST_F(GameHeadless, WedgeShadowsReplayIsBoundedAndRepeatable) {
+// The shadowed replay for each method the game plays with shadows (its logic reads the point
+// query of the method's own model: wedges, or exact's depth complexity).
+class GameShadowed : public GameHeadless, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(GameShadowed, ReplayIsBoundedAndRepeatable) {
+    const std::string method = GetParam();
     AutoRun dark = autopilot(level_, 0.0f, 6000);
     ASSERT_FALSE(dark.trajectory.empty());
     fs::path file = dir_ / "route.replay";
     ASSERT_TRUE(save_replay(file, dark.replay));
-    auto a = play(file, "--method wedges", dir_, "wedges_a");
-    auto b = play(file, "--method wedges", dir_, "wedges_b");
+    auto a = play(file, "--method " + method, dir_, method + "_a");
+    auto b = play(file, "--method " + method, dir_, method + "_b");
     ASSERT_TRUE(a.is_object() && b.is_object());
     // Repeatable: the same replay gives the same outcome.
     for (const char* k : {"phase", "energy", "burned", "position", "steps", "time"})
@@ -210,6 +215,8 @@ TEST_F(GameHeadless, WedgeShadowsReplayIsBoundedAndRepeatable) {
         EXPECT_GT(a["energy"].get<float>(), 0.0f);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, GameShadowed, ::testing::Values("wedges", "exact"));
 
 } // namespace
 } // namespace penumbra::game::test

@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
     cli.add_option("--lights", opt.lights, "active orbs (2-4 in play)")
         ->check(CLI::Range(1, 4))
         ->capture_default_str();
-    cli.add_option("--method", opt.method, "shadows: wedges | hard | none")
-        ->check(CLI::IsMember({"wedges", "hard", "none"}))
+    cli.add_option("--method", opt.method,
+                   "shadows: wedges | exact (the visible fraction of each light) | hard | none")
+        ->check(CLI::IsMember({"wedges", "exact", "hard", "none"}))
         ->capture_default_str();
     cli.add_flag("--li-half", opt.li_half,
                  "shadows (the LI pass) at half resolution, upsampled by nearest depth");

@@ -49,7 +49,7 @@ enum class LiModeChoice : int { PerLight = 0, Mix = 1 };
 struct ShadowControls {
     // The shadow method by name (penumbra/shadow/method.hpp parses it), one of `methods`.
     std::string method = "wedges";
-    std::vector<std::string> methods = {"wedges", "hard", "none"};
+    std::vector<std::string> methods = {"wedges", "exact", "hard", "none"};
     LiModeChoice li_mode = LiModeChoice::PerLight;
     bool falloff = true; // s' = 3s^2 - 2s^3 [§4.2]; on: the game's default (its README says why)
     bool wedge_wireframe = false; // ShadowDebugView
