@@ -9,6 +9,10 @@
 #include "../frame.glsl"
 #include "exact_eval.glsl"
 
+// Drawn against the stencil of the pixels with a list (exact_mark.frag): early tests skip the
+// blocks without one.
+layout(early_fragment_tests) in;
+
 #ifndef EXACT_WORDS
 #define EXACT_WORDS 2
 #endif

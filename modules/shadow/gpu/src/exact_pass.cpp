@@ -70,7 +70,10 @@ Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     if (!r) return r.error();
     auto b = shaders.load("exact_base", {"fullscreen.vert", "shadow/exact_base.frag"});
     if (!b) return b.error();
+    auto m = shaders.load("exact_mark", {"fullscreen.vert", "shadow/exact_mark.frag"});
+    if (!m) return m.error();
     quad_program_ = *q, list_program_ = *l, resolve_program_ = *r, base_program_ = *b;
+    mark_program_ = *m;
     program_words_ = words;
     return {};
 }
@@ -271,6 +274,23 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     base.set("u_scale", scale);
     base.set("u_mix_scale", mix_scale);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    // The pixels with a list, marked in the scene's stencil (edges every pixel visits: all).
+    const bool gate = everywhere_count_ == 0;
+    if (gate) {
+        heads_.bind_image(0, GL_READ_ONLY);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glEnable(GL_STENCIL_TEST);
+        glStencilMask(0xFF);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        glStencilFunc(GL_ALWAYS, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        ctx.shaders.get(mark_program_).use();
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glStencilMask(0);
+        glStencilFunc(GL_EQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
     const gpu::Program& p = ctx.shaders.get(resolve_program_);
     p.use();
     p.set("u_light", glm::vec4(r.light.centre, r.light.radius));
@@ -286,6 +306,10 @@ void ExactLiPass::resolve(render::FrameContext& ctx, const LightShadowRange& r,
     unbounded_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);
+    if (gate) {
+        glDisable(GL_STENCIL_TEST);
+        glStencilMask(0xFF);
+    }
 }
 
 // Light k's far hull faces this frame: the option, or the adaptive choice after reading the
@@ -365,6 +389,7 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
             both_fbos_[k] = gpu::Framebuffer::create();
             both_fbos_[k].attach_color_layer(0, ctx.li, int(k));
             both_fbos_[k].attach_color_layer(1, ctx.li, render::kMixLayer);
+            both_fbos_[k].attach_depth(ctx.depth); // the stencil the resolve is gated by
             target = &both_fbos_[k];
         } else if (per_light) {
             target = &ctx.li_fbos[k];

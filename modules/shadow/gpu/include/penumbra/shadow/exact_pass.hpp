@@ -3,8 +3,8 @@
 // camera's count); then each pixel's list of the edges that matter there: the edges' influence
 // hulls rasterized against the scene depth, each fragment whose point the edge can change
 // pushing the edge onto the pixel's linked list (edges without a hull: their region's screen
-// rectangle); then one full-screen resolve that counts each light sample's depth complexity over
-// the pixel's list. README.md ("Beyond the paper: exact") has the accumulations measured. Writes
+// rectangle); then a full-screen resolve, gated by the stencil to the pixels with a list, that
+// counts each light sample's depth complexity over the pixel's list. README.md ("Beyond the paper: exact") has the accumulations measured. Writes
 // the same LI layers as every method: layer k = 255·V of light k, the mix layer the sum of 255/n·V
 // (each light clamped on its own, no cross-light subtraction).
 #pragma once
@@ -68,7 +68,7 @@ private:
     const LiSettings& li_;
     ExactPassOptions options_;
     ExactPassStats stats_;
-    gpu::ProgramHandle quad_program_, list_program_, resolve_program_, base_program_;
+    gpu::ProgramHandle quad_program_, list_program_, resolve_program_, base_program_, mark_program_;
     int program_words_ = 0; // the resolve's EXACT_WORDS
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, nodes_;
