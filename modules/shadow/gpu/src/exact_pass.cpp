@@ -157,8 +157,8 @@ void ExactLiPass::hard_count(render::FrameContext& ctx, const LightShadowRange& 
 }
 
 // Per-pixel lists of the edges that matter there: heads cleared, the store's count reset, the
-// influence hulls rasterized (far ones' front faces against the scene depth, near ones' back
-// faces without it).
+// influence hulls rasterized against the scene depth (far ones by the faces far_faces_back
+// picks, near ones by their back faces).
 void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange& r, size_t k) {
     const uint32_t empty = ~0u;
     heads_.clear(&empty, GL_RED_INTEGER, GL_UNSIGNED_INT);
