@@ -4,9 +4,10 @@
 // hulls rasterized against the scene depth, each fragment whose point the edge can change
 // pushing the edge onto the pixel's linked list (edges without a hull: their region's screen
 // rectangle); then a full-screen resolve, gated by the stencil to the pixels with a list, that
-// counts each light sample's depth complexity over the pixel's list. README.md ("Beyond the paper: exact") has the accumulations measured. Writes
-// the same LI layers as every method: layer k = 255·V of light k, the mix layer the sum of 255/n·V
-// (each light clamped on its own, no cross-light subtraction).
+// counts each light sample's depth complexity over the pixel's list. README.md ("Beyond the
+// paper: exact") has the accumulations measured. Writes the same LI layers as every method:
+// layer k = 255·V of light k, the mix layer the sum of 255/n·V (each light clamped on its own, no
+// cross-light subtraction).
 #pragma once
 
 #include "penumbra/core/limits.hpp"
