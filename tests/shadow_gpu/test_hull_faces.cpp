@@ -33,9 +33,6 @@ TEST(HullFaceChooser, ProbesTheOtherSetAndFollowsTheView) {
     c.measured(false, 100);     // the view changed: the front faces are now cheaper
     EXPECT_FALSE(c.favours_back());
     EXPECT_FALSE(c.next_back());
-    c.reset();
-    EXPECT_FALSE(c.favours_back());
-    EXPECT_FALSE(c.next_back());
 }
 
 } // namespace

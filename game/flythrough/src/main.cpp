@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"adaptive", "front", "back"}));
     cli.add_flag("--exact-dihedral-pieces", opt.exact_dihedral_pieces,
                  "exact: list pass hulls cut to the two dihedral pieces of each edge (fewer "
-                 "fragments, four times the triangles)");
+                 "fragments, three times the triangles)");
     cli.add_flag("--li-half", opt.li_half,
                  "the visibility pass at half resolution, upsampled by nearest depth (any method)");
     cli.add_flag("--quiet", opt.quiet, "log warnings and errors only");

@@ -522,7 +522,7 @@ void append_dihedral_pieces(const WedgeHull& hull, const GpuExactEdge& e, float 
 
 // The edge's region as the list pass draws it: the hull whole, or its dihedral pieces. Whole, a
 // convex hull gives each pixel one fragment per edge; the pieces hold fewer points but cost
-// about four times the triangles, and llvmpipe pays per triangle more than per fragment.
+// about three times the triangles, and llvmpipe pays per triangle more than per fragment.
 void append_region(const WedgeHull& hull, const GpuExactEdge& e, float margin, uint32_t edge,
                    bool dihedral_pieces, std::vector<GpuWedgeVertex>& vertices,
                    std::vector<uint32_t>& indices, glm::vec3& lo, glm::vec3& hi) {

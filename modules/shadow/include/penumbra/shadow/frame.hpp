@@ -48,7 +48,7 @@ struct BuildSettings {
     // quads whole, since its shader's analytic crossing must agree with their coverage.
     bool clip_quads = false;
     // exact's influence hulls cut to their two dihedral pieces (build_exact_hulls): fewer list
-    // fragments, about four times the triangles. Off: on llvmpipe the triangles cost more
+    // fragments, about three times the triangles. Off: on llvmpipe the triangles cost more
     // (shadow/gpu/README.md "ExactLiPass").
     bool exact_dihedral_pieces = false;
     // The plain silhouette pass (loops and a map) instead of the fast one: same result, slower.

@@ -27,7 +27,6 @@ public:
     void measured(bool back, uint64_t samples);
     // The set the measurements favour (front until both are known).
     bool favours_back() const;
-    void reset() { *this = HullFaceChooser(probe_interval_); }
 
 private:
     uint32_t probe_interval_;
