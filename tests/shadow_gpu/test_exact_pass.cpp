@@ -219,4 +219,33 @@ TEST_F(ExactPassTest, HullFacesAndPiecesGiveTheSameImage) {
     }
 }
 
+// The stage diagnostic (the flythrough's `--sweep exact-stages`) runs what it says: lists only
+// where the list shader runs, a resolve only for All.
+TEST_F(ExactPassTest, StagesRunWhatTheySay) {
+    using shadow::ExactStages;
+    const test::FixtureOptions fo{0.4f, 2, true};
+    for (ExactStages st : {ExactStages::All, ExactStages::NoResolve, ExactStages::HullRaster,
+                           ExactStages::HardCount}) {
+        auto rig = make(fo, 96, 72, "exact", {.exact_pass = {.stages = st}});
+        ASSERT_TRUE(rig);
+        run(*rig);
+        run(*rig); // the list size is read back a frame later
+        const auto* pass =
+            static_cast<const shadow::ExactLiPass*>(rig->renderer->visibility_pass());
+        const bool lists = st == ExactStages::All || st == ExactStages::NoResolve;
+        EXPECT_EQ(pass->stats().list_nodes > 0, lists) << int(st);
+        for (int k = 0; k < 2; ++k) {
+            int shadowed = 0, written = 0;
+            for (float v : rig->renderer->read_li(k)) {
+                shadowed += v < 254.5f;
+                written += v != 0.0f;
+            }
+            if (st == ExactStages::All)
+                EXPECT_GT(shadowed, 100) << "light " << k;
+            else
+                EXPECT_EQ(written, 0) << int(st) << ", light " << k; // the cleared layer
+        }
+    }
+}
+
 } // namespace

@@ -128,6 +128,31 @@ TEST_F(WedgePassTest, DepthFetchFollowsTheDriverAndTheSwitches) {
     EXPECT_FALSE(fetches({.split_hard = true, .gate = true})); // the gate needs early tests
 }
 
+// The raster-only diagnostic draws the hulls and adds nothing: every light's layer keeps its clear
+// value, the eye's LI, while the pass proper shadows the same frame.
+TEST_F(WedgePassTest, RasterOnlyAddsNothing) {
+    auto rig = make({0.3f, 2, true}, 96, 72);
+    ASSERT_TRUE(rig);
+    for (bool raster_only : {false, true}) {
+        ASSERT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges},
+                                           {.wedge_pass = {.raster_only = raster_only}}));
+        frame(*rig);
+        const auto& f = rig->shadows().frame();
+        ASSERT_EQ(f.lights.size(), 2u);
+        for (int k = 0; k < 2; ++k) {
+            const float clear = 255.0f * f.lights[size_t(k)].eye_li;
+            ASSERT_GT(f.lights[size_t(k)].wedge_count, 0u);
+            int differ = 0;
+            for (float v : rig->renderer->read_li(k))
+                differ += v != clear;
+            if (raster_only)
+                EXPECT_EQ(differ, 0) << "light " << k;
+            else
+                EXPECT_GT(differ, 100) << "light " << k;
+        }
+    }
+}
+
 TEST_F(WedgePassTest, ADepthFetchingShaderTheDriverRefusesFallsBackToTheCopy) {
     if (!gpu::has_extension(kDepthFetch)) GTEST_SKIP() << kDepthFetch << " not offered";
     // The shaders as shipped, but wedge_li.frag fails to compile when it fetches the depth.

@@ -11,6 +11,10 @@
 
 layout(early_fragment_tests) in;
 
+#ifndef EXACT_LIST_EMPTY
+#define EXACT_LIST_EMPTY 0
+#endif
+
 layout(binding = 2) uniform sampler2D u_scene_depth;
 layout(r32ui, binding = 0) uniform coherent uimage2D u_heads; // ~0u: empty
 layout(std430, binding = 8) coherent buffer Nodes {
@@ -26,6 +30,9 @@ flat in mat4 v_window_to_world;
 flat in int v_k; // 0: any k
 
 void main() {
+#if EXACT_LIST_EMPTY
+    return; // ExactStages::HullRaster: what the hulls cost without this shader (a diagnostic)
+#endif
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(u_scene_depth, px, 0).r;
     if (depth <= 0.0) return;

@@ -36,9 +36,11 @@ float wedge_s_t(float t_lf, float t_lb, float t_rf, float t_rb, float t_l, float
     float den_side = t_l + t_r;
     float num = t_r * t_lb * den_r + t_l * t_rb * den_l;
     float den = den_side * den_l * den_r;
-    if (den > 0.0) return clamp(num / den, 0.0, 1.0);
-    if (den_l > 0.0 && den_r > 0.0) return clamp(0.5 * (t_lb / den_l + t_rb / den_r), 0.0, 1.0);
-    return 0.5;
+    // li_eval.hpp's three cases by selects: on llvmpipe an `if` runs both sides under masks
+    // anyway, and the masks cost more than the arithmetic.
+    float s = clamp(num / den, 0.0, 1.0);
+    float s_line = clamp(0.5 * (t_lb / den_l + t_rb / den_r), 0.0, 1.0);
+    return den > 0.0 ? s : (den_l > 0.0 && den_r > 0.0 ? s_line : 0.5);
 }
 
 float wedge_s_from(float f, float b, float l, float r, vec4 recip, vec2 side) {

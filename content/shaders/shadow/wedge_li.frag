@@ -6,14 +6,17 @@
 // The scene point comes from the depth pre-pass, in window space (wedge_window.glsl); E is the
 // camera. In LiMode::Both the same fragment also adds into a second target, the 255/n mix
 // layer, so a frame that needs the per-light layers and the mix rasterizes each wedge once.
-// The switches are compiled in (WEDGE_FALLOFF, WEDGE_ROUND, WEDGE_CORRECTION_ONLY and
-// SCENE_DEPTH_FETCH, scene_depth.glsl): on llvmpipe every uniform a fragment reads costs about
-// as much as a plane test.
+// The switches are compiled in (WEDGE_FALLOFF, WEDGE_ROUND, WEDGE_CORRECTION_ONLY,
+// WEDGE_RASTER_ONLY and SCENE_DEPTH_FETCH, scene_depth.glsl): on llvmpipe every uniform a
+// fragment reads costs about as much as a plane test.
 #if SCENE_DEPTH_FETCH
 #extension GL_ARM_shader_framebuffer_fetch_depth_stencil : require
 #else
 // Hull faces behind the scene never run the shader (the pass writes no depth).
 layout(early_fragment_tests) in;
+#endif
+#ifndef WEDGE_RASTER_ONLY
+#define WEDGE_RASTER_ONLY 0
 #endif
 #include "scene_depth.glsl"
 #include "wedge_window.glsl"
@@ -27,15 +30,23 @@ layout(location = 0) out float o_li;
 layout(location = 1) out float o_mix;
 
 void main() {
+#if WEDGE_RASTER_ONLY
+    // WedgePassOptions::raster_only: the hulls' cost without this shader's (a diagnostic).
+    o_li = 0.0;
+    o_mix = 0.0;
+    return;
+#endif
     float depth = scene_depth();
     if (depth <= 0.0) discard; // nothing drawn here (reversed-Z clear): no receiver
     vec3 x = vec3(gl_FragCoord.xy, depth);
 #if WEDGE_CORRECTION_ONLY
     // The quads' pass counts the hard part (WedgePassOptions::split_hard).
-    if (!window_corrects(v_wedge, x)) discard; // outside the wedge: nothing to add
-    float c = window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
+    WindowPoint d = window_point(v_wedge, x);
+    if (!window_corrects(d)) discard; // outside the wedge: nothing to add
+    float c = window_correction(v_wedge, d, WEDGE_FALLOFF != 0);
 #else
-    float c = window_quad_crossing(v_wedge, x) + window_correction(v_wedge, x, WEDGE_FALLOFF != 0);
+    WindowPoint d = window_point(v_wedge, x);
+    float c = window_quad_crossing(v_wedge, d, x) + window_correction(v_wedge, d, WEDGE_FALLOFF != 0);
 #endif
 #if WEDGE_ROUND
     o_li = round(u_scale * c); // the paper's integer LI buffer

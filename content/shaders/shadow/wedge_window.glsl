@@ -59,30 +59,44 @@ WindowWedge window_wedge(GpuWedge w, vec3 e, mat4 window_to_world) {
 
 float window_distance(vec4 plane, vec3 x) { return dot(plane.xyz, x) + plane.w; }
 
-// wedge_corrects / wedge_correction / quad_crossing of wedge_eval.glsl at window point x.
-bool window_corrects(WindowWedge w, vec3 x) {
-    return window_distance(w.front, x) <= 0.0 && window_distance(w.back, x) <= 0.0 &&
-           window_distance(w.left, x) <= 0.0 && window_distance(w.right, x) <= 0.0 &&
-           (window_distance(w.quad, x) > 0.0 ||
-            (window_distance(w.cut_left, x) <= 0.0 && window_distance(w.cut_right, x) <= 0.0));
+// The wedge's plane values at a window point, each evaluated once.
+struct WindowPoint {
+    float quad, front, back, left, right, cut_left, cut_right;
+};
+
+WindowPoint window_point(WindowWedge w, vec3 x) {
+    WindowPoint d;
+    d.quad = window_distance(w.quad, x);
+    d.front = window_distance(w.front, x);
+    d.back = window_distance(w.back, x);
+    d.left = window_distance(w.left, x);
+    d.right = window_distance(w.right, x);
+    d.cut_left = window_distance(w.cut_left, x);
+    d.cut_right = window_distance(w.cut_right, x);
+    return d;
 }
 
-float window_correction(WindowWedge w, vec3 x, bool use_falloff) {
-    if (!window_corrects(w, x)) return 0.0;
+// wedge_corrects / wedge_correction / quad_crossing of wedge_eval.glsl at window point x, their
+// cases chosen by selects: on llvmpipe an `if` runs its body under a mask whether or not a lane
+// takes it, and the masks cost more than the arithmetic they would skip (3-5 % of the pass).
+bool window_corrects(WindowPoint d) {
+    return d.front <= 0.0 && d.back <= 0.0 && d.left <= 0.0 && d.right <= 0.0 &&
+           (d.quad > 0.0 || (d.cut_left <= 0.0 && d.cut_right <= 0.0));
+}
+
+float window_correction(WindowWedge w, WindowPoint d, bool use_falloff) {
     // Inside, every distance is <= 0: Eq. 2-3's clamps at 0 do nothing.
-    float t_lf = -window_distance(w.front, x), t_lb = -window_distance(w.back, x);
-    float s = wedge_s_t(t_lf, t_lb, t_lf * abs(w.cross2.y), t_lb * w.cross2.z,
-                        -window_distance(w.left, x), -window_distance(w.right, x));
+    float s = wedge_s_t(-d.front, -d.back, -d.front * abs(w.cross2.y), -d.back * w.cross2.z,
+                        -d.left, -d.right);
     if (use_falloff) s = falloff(s);
-    return s - (window_distance(w.quad, x) > 0.0 ? 1.0 : 0.0);
+    return window_corrects(d) ? s - (d.quad > 0.0 ? 1.0 : 0.0) : 0.0;
 }
 
-float window_quad_crossing(WindowWedge w, vec3 x) {
+float window_quad_crossing(WindowWedge w, WindowPoint d, vec3 x) {
     bool e_lit = w.cross2.y > 0.0;
-    if (e_lit == (window_distance(w.quad, x) > 0.0)) return 0.0;
-    if (dot(w.cross0.xy, x.xy) + w.cross0.z > 0.0 ||
-        dot(vec2(w.cross0.w, w.cross1.x), x.xy) + w.cross1.y > 0.0 ||
-        dot(w.cross1.zw, x.xy) + w.cross2.x > 0.0)
-        return 0.0;
-    return e_lit ? -1.0 : 1.0;
+    bool past_left = dot(w.cross0.xy, x.xy) + w.cross0.z > 0.0;
+    bool past_right = dot(vec2(w.cross0.w, w.cross1.x), x.xy) + w.cross1.y > 0.0;
+    bool past_edge = dot(w.cross1.zw, x.xy) + w.cross2.x > 0.0;
+    bool crosses = e_lit != (d.quad > 0.0) && !past_left && !past_right && !past_edge;
+    return crosses ? (e_lit ? -1.0 : 1.0) : 0.0;
 }

@@ -103,8 +103,11 @@ int main(int argc, char** argv) {
     cli.add_option("--sweep", opt.sweep,
                    "sweep one parameter: triangles (procedural caster, 1k..1M) | lights (1..8) | "
                    "resolution (square) | radius | fill (the LI pass's switches: 0 off, "
-                   "1 --li-split, 2 --li-gate, 3 --li-half, 4 --li-depth-copy)")
-        ->check(CLI::IsMember({"triangles", "lights", "resolution", "radius", "fill"}));
+                   "1 --li-split, 2 --li-gate, 3 --li-half, 4 --li-depth-copy, 5 the hulls "
+                   "with an empty shader) | exact-stages (0 all, 1 no resolve, 2 the list "
+                   "hulls with an empty shader, 3 the hard count alone)")
+        ->check(
+            CLI::IsMember({"triangles", "lights", "resolution", "radius", "fill", "exact-stages"}));
     cli.add_option("--values", opt.sweep_values, "the sweep's values (default per parameter)")
         ->delimiter(',');
     cli.add_flag("--suite", opt.suite,

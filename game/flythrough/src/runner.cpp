@@ -127,6 +127,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
     if (param == "fill") return {0, 1, 2, 3, 4};
+    if (param == "exact-stages") return {0, 1, 2, 3};
     return {};
 }
 
@@ -166,7 +167,7 @@ int run_sweep(const Options& opt) {
     if (values.empty())
         return fail(Error::make(Errc::InvalidArgument,
                                 "--sweep: unknown parameter '{}' (expected triangles, lights, "
-                                "resolution, radius or fill)",
+                                "resolution, radius, fill or exact-stages)",
                                 opt.sweep));
     auto methods = parse_methods(opt.methods);
     if (!methods) return fail(methods.error());
@@ -206,17 +207,33 @@ int run_sweep(const Options& opt) {
             spec.label = fmt::format("resolution={}", int(v));
         } else if (opt.sweep == "fill") {
             // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate (WedgePassOptions), 3
-            // half-resolution visibility (RendererOptions), 4 the depth from a copy.
-            if (!(v == 0 || v == 1 || v == 2 || v == 3 || v == 4))
+            // half-resolution visibility (RendererOptions), 4 the depth from a copy; 5 the
+            // hulls with an empty shader, the floor under the pass (a diagnostic).
+            if (!(v == 0 || v == 1 || v == 2 || v == 3 || v == 4 || v == 5))
                 return fail(Error::make(Errc::InvalidArgument,
                                         "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate), "
-                                        "3 (half) or 4 (depth copy)",
+                                        "3 (half), 4 (depth copy) or 5 (floor)",
                                         v));
-            spec.wedge_pass = {
-                .split_hard = v == 1 || v == 2, .gate = v == 2, .depth_fetch = v != 4};
+            spec.wedge_pass = {.split_hard = v == 1 || v == 2,
+                               .gate = v == 2,
+                               .depth_fetch = v != 4,
+                               .raster_only = v == 5};
             spec.li_half = v == 3;
-            static constexpr const char* kFill[] = {"off", "split", "gate", "half", "copy"};
+            static constexpr const char* kFill[] = {"off",  "split", "gate",
+                                                    "half", "copy",  "floor"};
             spec.label = fmt::format("fill={}", kFill[int(v)]);
+        } else if (opt.sweep == "exact-stages") {
+            // How much of exact's pass runs (ExactPassOptions::stages): the stages' costs are
+            // the differences of neighbouring values.
+            if (!(v == 0 || v == 1 || v == 2 || v == 3))
+                return fail(Error::make(Errc::InvalidArgument,
+                                        "--sweep exact-stages: {} is not 0 (all), 1 (no resolve), "
+                                        "2 (hull raster) or 3 (hard count)",
+                                        v));
+            spec.exact_stages = shadow::ExactStages(int(v));
+            static constexpr const char* kStages[] = {"all", "no-resolve", "hull-raster",
+                                                      "hard-count"};
+            spec.label = fmt::format("exact-stages={}", kStages[int(v)]);
         } else {
             if (!(v >= 0 && v <= 1e4))
                 return fail(

@@ -140,7 +140,8 @@ Result<RunResult> Session::run(const RunSpec& spec) {
     if (!spec.dump_li.empty()) frame.li().mode = shadow::LiMode::Both;
     // lit_li: with method none, --dump-li still fills every LI layer with 255 ("fully lit").
     if (auto s = frame.set_method(spec.method, {.wedge_pass = spec.wedge_pass,
-                                                .exact_pass = {.far_faces = spec.exact_faces},
+                                                .exact_pass = {.far_faces = spec.exact_faces,
+                                                               .stages = spec.exact_stages},
                                                 .exact_clip_quads = spec.exact_clip_quads,
                                                 .exact_dihedral_pieces = spec.exact_dihedral_pieces,
                                                 .lit_li = !spec.dump_li.empty()});

@@ -11,6 +11,7 @@
 #include "penumbra/app/app.hpp"
 #include "penumbra/render/renderer.hpp"
 #include "penumbra/scene/camera_path.hpp"
+#include "penumbra/shadow/exact_pass.hpp"
 #include "penumbra/shadow/hull_faces.hpp"
 #include "penumbra/shadow/wedge_pass.hpp"
 
@@ -42,6 +43,7 @@ struct RunSpec {
     bool exact_clip_quads = true;        // MethodOptions::exact_clip_quads
     bool exact_dihedral_pieces = false;  // MethodOptions::exact_dihedral_pieces
     shadow::HullFaces exact_faces = shadow::HullFaces::Adaptive; // ExactPassOptions::far_faces
+    shadow::ExactStages exact_stages = shadow::ExactStages::All; // ExactPassOptions::stages
     bool li_half = false; // RendererOptions::half_res_visibility
     bool debug_wedges = false, debug_li = false;
     bool thumbnails = true;

@@ -72,8 +72,11 @@ Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     if (!b) return b.error();
     auto m = shaders.load("exact_mark", {"fullscreen.vert", "shadow/exact_mark.frag"});
     if (!m) return m.error();
+    auto e = shaders.load("exact_list_empty", {"shadow/exact_hull.vert", "shadow/exact_list.frag"},
+                          {"EXACT_LIST_EMPTY 1"});
+    if (!e) return e.error();
     quad_program_ = *q, list_program_ = *l, resolve_program_ = *r, base_program_ = *b;
-    mark_program_ = *m;
+    mark_program_ = *m, raster_program_ = *e;
     program_words_ = words;
     return {};
 }
@@ -200,7 +203,8 @@ void ExactLiPass::build_lists(render::FrameContext& ctx, const LightShadowRange&
     upload_to(unbounded_, everywhere_);
     const uint32_t hull_indices = r.exact_far_count + r.exact_near_count;
     if (hull_indices == 0 && rect_vertices_.empty()) return;
-    const gpu::Program& lp = ctx.shaders.get(list_program_);
+    const gpu::Program& lp = ctx.shaders.get(
+        options_.stages == ExactStages::HullRaster ? raster_program_ : list_program_);
     lp.use();
     lp.set("u_light", glm::vec4(r.light.centre, r.light.radius));
     lp.set("u_edge_first", unsigned(r.exact_first));
@@ -377,8 +381,9 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     for (size_t k = 0; k < n; ++k) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
+        const ExactStages stages = options_.stages;
         hard_count(ctx, r);
-        build_lists(ctx, r, k);
+        if (stages != ExactStages::HardCount) build_lists(ctx, r, k);
         if (k < counted_lights_)
             glCopyNamedBufferSubData(nodes_.id(), light_counts_.id(), 0,
                                      GLintptr(k * sizeof(uint32_t)), sizeof(uint32_t));
@@ -398,8 +403,9 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
             ctx.li_fbos[k].bind_and_viewport();
             ctx.li_fbos[k].clear_color(0, glm::vec4(0.0f));
         }
-        resolve(ctx, r, *target, per_light ? 255.0f : mix_scale,
-                per_light && mix ? mix_scale : 0.0f);
+        if (stages == ExactStages::All)
+            resolve(ctx, r, *target, per_light ? 255.0f : mix_scale,
+                    per_light && mix ? mix_scale : 0.0f);
         ctx.timer.end();
     }
     glEnable(GL_DEPTH_TEST);

@@ -19,7 +19,8 @@ Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     // have: with the gate, the copy.
     fetch_ = depth_copy_.fetch(options_.depth_fetch && !(split && options_.gate));
     auto variant = [&] {
-        return int(li_.falloff) | int(li_.round) << 1 | int(split) << 2 | int(fetch_) << 3;
+        return int(li_.falloff) | int(li_.round) << 1 | int(split) << 2 | int(fetch_) << 3 |
+               int(options_.raster_only) << 4;
     };
     if (!programs_[variant()].valid()) {
         auto load = [&] {
@@ -28,6 +29,7 @@ Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
                                 {fmt::format("WEDGE_FALLOFF {}", int(li_.falloff)),
                                  fmt::format("WEDGE_ROUND {}", int(li_.round)),
                                  fmt::format("WEDGE_CORRECTION_ONLY {}", int(split)),
+                                 fmt::format("WEDGE_RASTER_ONLY {}", int(options_.raster_only)),
                                  scene_depth_define(fetch_)});
         };
         auto p = load();

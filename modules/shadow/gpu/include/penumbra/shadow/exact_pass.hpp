@@ -29,11 +29,21 @@
 namespace penumbra::shadow {
 
 // The samples and the closed form are LiSettings' (the point query reads them too).
+// Diagnostic: how much of the pass runs, so that frames measure each stage's cost by difference
+// (the flythrough's `--sweep exact-stages`). Anything but All leaves the LI wrong.
+enum class ExactStages {
+    All,        // hard count, lists, resolve
+    NoResolve,  // hard count and lists; the layers stay cleared
+    HullRaster, // hard count and the hulls rasterized with an empty shader: no lists
+    HardCount,  // the hard count alone
+};
+
 struct ExactPassOptions {
     // List nodes to begin with; 0: 8 per pixel. The store grows after a frame that overflows it.
     uint32_t initial_nodes = 0;
     // The far hulls' faces the list pass draws (hull_faces.hpp): the same lists every way.
     HullFaces far_faces = HullFaces::Adaptive;
+    ExactStages stages = ExactStages::All;
 };
 
 // Per frame: the pass's CPU time and how much its lists hold.
@@ -70,7 +80,8 @@ private:
     ExactPassOptions options_;
     ExactPassStats stats_;
     gpu::ProgramHandle quad_program_, list_program_, resolve_program_, base_program_, mark_program_;
-    int program_words_ = 0; // the resolve's EXACT_WORDS
+    gpu::ProgramHandle raster_program_; // the list pass's hulls with an empty shader (stages)
+    int program_words_ = 0;             // the resolve's EXACT_WORDS
     bool program_failed_ = false;
     gpu::Buffer edges_, quads_, hull_vertices_, hull_indices_, unbounded_, nodes_;
     // Each light's node count, copied on the GPU after its list pass and read the next frame

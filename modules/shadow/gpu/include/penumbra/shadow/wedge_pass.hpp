@@ -35,6 +35,10 @@ struct WedgePassOptions {
     // (DepthCopy): no copy and no texture fetch, but late depth tests. Not with the gate, which
     // needs early stencil tests to save anything.
     bool depth_fetch = true;
+    // Diagnostic, not a shadow: the hulls drawn as they are with a fragment shader that adds 0
+    // and reads nothing, so a frame shows what rasterizing, testing and blending them costs
+    // alone, the floor under the pass (`--sweep fill` value 5). The LI is the eye's everywhere.
+    bool raster_only = false;
 };
 
 class WedgeLiPass : public render::VisibilityPass {
@@ -60,7 +64,7 @@ private:
     const LiSettings& li_;
     gpu::ProgramHandle program_, quad_program_, gate_program_; // program_: this frame's variant
     // falloff | round << 1 | split_hard << 2 | depth fetch << 3
-    std::array<gpu::ProgramHandle, 16> programs_;
+    std::array<gpu::ProgramHandle, 32> programs_;
     bool fetch_ = false; // this frame's program reads the depth buffer (DepthCopy::fetch)
     WedgePassOptions options_;
     bool program_failed_ = false;
