@@ -118,7 +118,7 @@ TEST(FlythroughCli, FillSweepRunsEachSwitch) {
     ASSERT_EQ(o.code, 0) << o.text;
     auto summary = nlohmann::json::parse(*file::read_text(out / "summary.json"));
     EXPECT_EQ(summary["sweep"]["param"], "fill");
-    ASSERT_EQ(summary["runs"].size(), 10u) << o.text; // off, split, gate, half, copy x 2 methods
+    ASSERT_EQ(summary["runs"].size(), 12u) << o.text; // off, split, gate, half, copy, floor x 2
     std::vector<std::string> labels;
     for (const auto& r : summary["runs"])
         labels.push_back(r["label"].get<std::string>());
@@ -127,7 +127,26 @@ TEST(FlythroughCli, FillSweepRunsEachSwitch) {
     EXPECT_EQ(labels[4], "fill=gate");
     EXPECT_EQ(labels[6], "fill=half");
     EXPECT_EQ(labels[8], "fill=copy");
+    EXPECT_EQ(labels[10], "fill=floor");
     std::string html = *file::read_text(out / "report.html");
     EXPECT_NE(html.find("Sweep: fill"), std::string::npos);
-    EXPECT_NE(run("--sweep fill --values 5 --quiet").code, 0);
+    EXPECT_NE(run("--sweep fill --values 6 --quiet").code, 0);
+}
+
+TEST(FlythroughCli, ExactStagesSweepRunsEachStage) {
+    fs::path scene = generated("fig16_two_lights.gltf");
+    if (!fs::exists(scene)) GTEST_SKIP() << scene << " not generated";
+    fs::path out = test::scratch_dir();
+    Output o = run(fmt::format("--sweep exact-stages --methods exact --frames 2 --warmup 0 "
+                               "--size 48 32 --scene {} --camera main --out {} --quiet",
+                               scene.string(), out.string()));
+    ASSERT_EQ(o.code, 0) << o.text;
+    auto summary = nlohmann::json::parse(*file::read_text(out / "summary.json"));
+    EXPECT_EQ(summary["sweep"]["param"], "exact-stages");
+    ASSERT_EQ(summary["runs"].size(), 4u) << o.text;
+    const char* labels[] = {"exact-stages=all", "exact-stages=no-resolve",
+                            "exact-stages=hull-raster", "exact-stages=hard-count"};
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_EQ(summary["runs"][i]["label"], labels[i]);
+    EXPECT_NE(run("--sweep exact-stages --values 4 --quiet").code, 0);
 }

@@ -126,7 +126,7 @@ std::vector<double> default_sweep_values(const std::string& param) {
     if (param == "lights") return {1, 2, 4, 8};
     if (param == "resolution") return {256, 512, 768, 1024};
     if (param == "radius") return {0.0, 0.05, 0.1, 0.2, 0.4};
-    if (param == "fill") return {0, 1, 2, 3, 4};
+    if (param == "fill") return {0, 1, 2, 3, 4, 5};
     if (param == "exact-stages") return {0, 1, 2, 3};
     return {};
 }
