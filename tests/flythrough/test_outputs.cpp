@@ -104,6 +104,27 @@ TEST(FlythroughOutputs, FrameTimePlotTakesALogAxisWhenAReferenceDwarfsTheRest) {
     EXPECT_NE(html.find("frame ms (log)"), std::string::npos);
 }
 
+// The sweep's plots follow the same rule: hh:N beside the real-time methods takes a log axis.
+TEST(FlythroughOutputs, SweepPlotsTakeALogAxisWhenAReferenceDwarfsTheRest) {
+    penumbra::flythrough::SystemInfo info;
+    for (double ref_ms : {12.0, 900.0}) {
+        std::vector<RunResult> runs;
+        SweepInfo sweep{"lights", {}};
+        for (double v : {1.0, 2.0})
+            for (auto [m, ms] : {std::pair{"wedges", 10.0}, std::pair{"hh:128", ref_ms}}) {
+                runs.push_back(fake_run(m, 3, ms * v));
+                runs.back().label = "lights=" + std::to_string(int(v));
+                sweep.values.push_back(v);
+            }
+        std::string html = report_html(runs, summary_json(runs, info, sweep), sweep, "");
+        const size_t sweep_at = html.find("Sweep: lights");
+        ASSERT_NE(sweep_at, std::string::npos);
+        const size_t log_at = html.find("ms (log)", sweep_at);
+        const size_t first_scene = html.find("<h2>lights=", sweep_at);
+        EXPECT_EQ(log_at<first_scene, ref_ms> 100.0) << ref_ms;
+    }
+}
+
 TEST(FlythroughOutputs, Base64MatchesRfc4648Vectors) {
     auto b = [](const std::string& s) { return base64(std::vector<uint8_t>(s.begin(), s.end())); };
     EXPECT_EQ(b(""), "");

@@ -283,6 +283,19 @@ std::string svg_stacked_bars(const std::vector<Bar>& bars, const std::string& x_
     return o + "</svg>";
 }
 
+namespace {
+
+// A reference method (hh:N) can be 100x the others: a log axis keeps every line readable.
+bool wide_range(const std::vector<PlotSeries>& series) {
+    double lo = INFINITY, hi = 0.0;
+    for (const PlotSeries& ps : series)
+        for (double y : ps.y)
+            if (y > 0.0) lo = std::min(lo, y), hi = std::max(hi, y);
+    return hi > 10.0 * lo;
+}
+
+} // namespace
+
 std::string report_html(const std::vector<RunResult>& runs, const json& summary,
                         const std::optional<SweepInfo>& sweep, const std::string& title) {
     std::string o =
@@ -406,12 +419,13 @@ std::string report_html(const std::vector<RunResult>& runs, const json& summary,
             return v;
         };
         bool log_x = sweep->param == "triangles";
+        auto plot = [&](const std::vector<PlotSeries>& v) {
+            return svg_line_plot(v, sweep->param, "ms", log_x, log_x || wide_range(v));
+        };
         o += "<h2>Sweep: " + html_escape(sweep->param) + "</h2>\n<h3>Frame time (median)</h3>" +
-             svg_line_plot(vec(frame), sweep->param, "ms", log_x, log_x) +
-             "<h3>Shadow construction on the CPU (wall, median)</h3>" +
-             svg_line_plot(vec(cpu), sweep->param, "ms", log_x, log_x) +
-             "<h3>GPU shadow passes (median, " + html_escape(gpu_source) + ")</h3>" +
-             svg_line_plot(vec(gpu), sweep->param, "ms", log_x, log_x) + "\n";
+             plot(vec(frame)) + "<h3>Shadow construction on the CPU (wall, median)</h3>" +
+             plot(vec(cpu)) + "<h3>GPU shadow passes (median, " + html_escape(gpu_source) +
+             ")</h3>" + plot(vec(gpu)) + "\n";
     }
 
     // Per scene: frame time along the path, stage breakdown, thumbnails.
@@ -439,14 +453,8 @@ std::string report_html(const std::vector<RunResult>& runs, const json& summary,
                     b.segments.push_back({"gpu " + it.key(), it->get<double>()});
             bars.push_back(std::move(b));
         }
-        // A reference method (hh:N) can be 100x the others: a log axis keeps them readable.
-        double lo = INFINITY, hi = 0.0;
-        for (const PlotSeries& ps : lines)
-            for (double y : ps.y)
-                if (y > 0.0) lo = std::min(lo, y), hi = std::max(hi, y);
-        const bool log_y = hi > 10.0 * lo;
         o += "<h3>Frame time along the path (first repeat)</h3>" +
-             svg_line_plot(lines, "path time (s)", "frame ms", false, log_y) +
+             svg_line_plot(lines, "path time (s)", "frame ms", false, wide_range(lines)) +
              "<h3>Stage breakdown (medians; CPU silhouettes/wedges are summed over jobs, so "
              "they can exceed their wall share)</h3>" +
              svg_stacked_bars(bars, "ms") + "\n";
