@@ -130,7 +130,9 @@ TEST(FlythroughCli, FillSweepRunsEachSwitch) {
     EXPECT_EQ(labels[10], "fill=floor");
     std::string html = *file::read_text(out / "report.html");
     EXPECT_NE(html.find("Sweep: fill"), std::string::npos);
-    EXPECT_NE(run("--sweep fill --values 6 --quiet").code, 0);
+    Output bad = run("--sweep fill --values 6 --quiet");
+    EXPECT_NE(bad.code, 0);
+    EXPECT_NE(bad.text.find("6 is not 0 (off)"), std::string::npos) << bad.text;
 }
 
 TEST(FlythroughCli, ExactStagesSweepRunsEachStage) {
@@ -146,7 +148,12 @@ TEST(FlythroughCli, ExactStagesSweepRunsEachStage) {
     ASSERT_EQ(summary["runs"].size(), 4u) << o.text;
     const char* labels[] = {"exact-stages=all", "exact-stages=no-resolve",
                             "exact-stages=hull-raster", "exact-stages=hard-count"};
-    for (size_t i = 0; i < 4; ++i)
+    for (size_t i = 0; i < 4; ++i) {
         EXPECT_EQ(summary["runs"][i]["label"], labels[i]);
-    EXPECT_NE(run("--sweep exact-stages --values 4 --quiet").code, 0);
+        // Lists are built where the list shader runs: all and no-resolve.
+        EXPECT_EQ(summary["runs"][i]["counts"]["list_nodes"].get<double>() > 0.0, i < 2) << i;
+    }
+    Output bad = run("--sweep exact-stages --values 4 --quiet");
+    EXPECT_NE(bad.code, 0);
+    EXPECT_NE(bad.text.find("4 is not 0 (all)"), std::string::npos) << bad.text;
 }

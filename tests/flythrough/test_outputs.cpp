@@ -121,7 +121,8 @@ TEST(FlythroughOutputs, SweepPlotsTakeALogAxisWhenAReferenceDwarfsTheRest) {
         ASSERT_NE(sweep_at, std::string::npos);
         const size_t log_at = html.find("ms (log)", sweep_at);
         const size_t first_scene = html.find("<h2>lights=", sweep_at);
-        EXPECT_EQ(log_at<first_scene, ref_ms> 100.0) << ref_ms;
+        const bool logged = log_at < first_scene;
+        EXPECT_EQ(logged, ref_ms > 100.0) << ref_ms;
     }
 }
 

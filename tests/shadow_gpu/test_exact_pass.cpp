@@ -219,14 +219,16 @@ TEST_F(ExactPassTest, HullFacesAndPiecesGiveTheSameImage) {
     }
 }
 
-// The stage diagnostic (the flythrough's `--sweep exact-stages`) runs what it says: lists only
-// where the list shader runs, a resolve only for All.
+// The stage diagnostic (the flythrough's `--sweep exact-stages`) runs what it says: the list
+// hulls for all but HardCount, lists only where the list shader runs, a resolve only for All.
 TEST_F(ExactPassTest, StagesRunWhatTheySay) {
     using shadow::ExactStages;
     const test::FixtureOptions fo{0.4f, 2, true};
     for (ExactStages st : {ExactStages::All, ExactStages::NoResolve, ExactStages::HullRaster,
                            ExactStages::HardCount}) {
-        auto rig = make(fo, 96, 72, "exact", {.exact_pass = {.stages = st}});
+        // Back faces: the stats say whether the list hulls were drawn, whatever their shader.
+        auto rig = make(fo, 96, 72, "exact",
+                        {.exact_pass = {.far_faces = shadow::HullFaces::Back, .stages = st}});
         ASSERT_TRUE(rig);
         run(*rig);
         run(*rig); // the list size is read back a frame later
@@ -234,6 +236,7 @@ TEST_F(ExactPassTest, StagesRunWhatTheySay) {
             static_cast<const shadow::ExactLiPass*>(rig->renderer->visibility_pass());
         const bool lists = st == ExactStages::All || st == ExactStages::NoResolve;
         EXPECT_EQ(pass->stats().list_nodes > 0, lists) << int(st);
+        EXPECT_EQ(pass->stats().back_faces != 0u, st != ExactStages::HardCount) << int(st);
         for (int k = 0; k < 2; ++k) {
             int shadowed = 0, written = 0;
             for (float v : rig->renderer->read_li(k)) {

@@ -128,14 +128,18 @@ TEST_F(WedgePassTest, DepthFetchFollowsTheDriverAndTheSwitches) {
     EXPECT_FALSE(fetches({.split_hard = true, .gate = true})); // the gate needs early tests
 }
 
-// The raster-only diagnostic draws the hulls and adds nothing: every light's layer keeps its clear
-// value, the eye's LI, while the pass proper shadows the same frame.
+// The raster-only diagnostic draws the hulls and adds nothing, with the split's quads or without:
+// every light's layer keeps its clear value, the eye's LI, while the pass proper shadows the same
+// frame.
 TEST_F(WedgePassTest, RasterOnlyAddsNothing) {
     auto rig = make({0.3f, 2, true}, 96, 72);
     ASSERT_TRUE(rig);
-    for (bool raster_only : {false, true}) {
-        ASSERT_TRUE(rig->frame->set_method({.kind = shadow::MethodKind::Wedges},
-                                           {.wedge_pass = {.raster_only = raster_only}}));
+    for (shadow::WedgePassOptions o :
+         {shadow::WedgePassOptions{}, shadow::WedgePassOptions{.raster_only = true},
+          shadow::WedgePassOptions{.split_hard = true, .gate = true, .raster_only = true}}) {
+        const bool raster_only = o.raster_only;
+        ASSERT_TRUE(
+            rig->frame->set_method({.kind = shadow::MethodKind::Wedges}, {.wedge_pass = o}));
         frame(*rig);
         const auto& f = rig->shadows().frame();
         ASSERT_EQ(f.lights.size(), 2u);

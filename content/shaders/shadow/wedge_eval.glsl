@@ -1,5 +1,6 @@
-// The LI evaluation of penumbra wedges [§4, Eq. 2-3, §5]: a line-by-line port of
-// modules/shadow/include/penumbra/shadow/li_eval.hpp (the specification; tests compare the two).
+// The LI evaluation of penumbra wedges [§4, Eq. 2-3, §5]: a port of
+// modules/shadow/include/penumbra/shadow/li_eval.hpp, function by function and value for value
+// (the specification; tests compare the two).
 // Planes are (n, d) with n pointing out of the wedge: inside means every distance <= 0.
 #pragma once
 

@@ -31,7 +31,7 @@ layout(location = 1) out float o_mix;
 
 void main() {
 #if WEDGE_RASTER_ONLY
-    // WedgePassOptions::raster_only: the hulls' cost without this shader's (a diagnostic).
+    // WedgePassOptions::raster_only, a diagnostic: the hulls drawn, nothing evaluated.
     o_li = 0.0;
     o_mix = 0.0;
     return;
@@ -39,14 +39,14 @@ void main() {
     float depth = scene_depth();
     if (depth <= 0.0) discard; // nothing drawn here (reversed-Z clear): no receiver
     vec3 x = vec3(gl_FragCoord.xy, depth);
+    WindowPoint d = window_point(v_wedge, x);
 #if WEDGE_CORRECTION_ONLY
     // The quads' pass counts the hard part (WedgePassOptions::split_hard).
-    WindowPoint d = window_point(v_wedge, x);
     if (!window_corrects(d)) discard; // outside the wedge: nothing to add
     float c = window_correction(v_wedge, d, WEDGE_FALLOFF != 0);
 #else
-    WindowPoint d = window_point(v_wedge, x);
-    float c = window_quad_crossing(v_wedge, d, x) + window_correction(v_wedge, d, WEDGE_FALLOFF != 0);
+    float c = window_quad_crossing(v_wedge, d, x) +
+              window_correction(v_wedge, d, WEDGE_FALLOFF != 0);
 #endif
 #if WEDGE_ROUND
     o_li = round(u_scale * c); // the paper's integer LI buffer

@@ -98,15 +98,17 @@ json run_summary(const RunResult& run) {
     j["gpu_ms"] = gpu;
     j["gpu_ms_source"] = run.gpu_source;
     j["shadow_gpu_ms"] = shadow_gpu_ms(gpu);
-    std::vector<double> tri, sil, wed;
+    std::vector<double> tri, sil, wed, nodes;
     for (const auto& f : run.frames) {
         tri.push_back(double(f.triangles));
         sil.push_back(double(f.silhouette_edges));
         wed.push_back(double(f.wedges));
+        nodes.push_back(double(f.list_nodes));
     }
     j["counts"] = {{"triangles", median_of(tri)},
                    {"silhouette_edges", median_of(sil)},
-                   {"wedges", median_of(wed)}};
+                   {"wedges", median_of(wed)},
+                   {"list_nodes", median_of(nodes)}};
     double med = j["frame_ms"]["median"].get<double>();
     j["fps_median"] = med > 0.0 ? 1000.0 / med : 0.0;
     return j;
@@ -145,7 +147,7 @@ std::string frames_csv(const std::vector<RunResult>& runs) {
         out += fmt::format(",cpu_{}_ms", s);
     for (const auto& p : passes)
         out += fmt::format(",gpu_{}_ms", p);
-    out += ",gpu_source,triangles,silhouette_edges,wedges\n";
+    out += ",gpu_source,triangles,silhouette_edges,wedges,list_nodes\n";
     for (const auto& r : runs)
         for (const auto& f : r.frames) {
             out += fmt::format("{},{},{},{},{:.6f},{:.4f}", csv_field(r.label), csv_field(r.method),
@@ -159,8 +161,8 @@ std::string frames_csv(const std::vector<RunResult>& runs) {
                                        [&](const auto& kv) { return kv.first == p; });
                 out += it != f.gpu_ms.end() ? fmt::format(",{:.4f}", it->second) : ",";
             }
-            out += fmt::format(",{},{},{},{}\n", r.gpu_source, f.triangles, f.silhouette_edges,
-                               f.wedges);
+            out += fmt::format(",{},{},{},{},{}\n", r.gpu_source, f.triangles, f.silhouette_edges,
+                               f.wedges, f.list_nodes);
         }
     return out;
 }

@@ -252,6 +252,7 @@ Result<RunResult> Session::run(const RunSpec& spec) {
                 rec.triangles = renderer.stats().triangles;
                 rec.silhouette_edges = sh ? st.silhouette_edges : 0;
                 rec.wedges = sh ? st.wedges : 0;
+                rec.list_nodes = frame.method_list_nodes();
                 // Thumbnails at the path's marks (first repeat), else of the last frame.
                 if (rep == 0 && spec.thumbnails) {
                     if (next_mark < marks.size() && marks[next_mark].time <= t + dt * 0.5)

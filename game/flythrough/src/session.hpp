@@ -60,6 +60,7 @@ struct FrameRecord {
                                           // submit, shadow_wall
     std::vector<std::pair<std::string, double>> gpu_ms; // pass name → ms, in issue order
     uint64_t triangles = 0, silhouette_edges = 0, wedges = 0;
+    uint64_t list_nodes = 0; // exact: the largest light's list entries (the frame before)
 };
 
 struct Thumbnail {

@@ -39,6 +39,11 @@ double MethodSetup::upload_ms() const {
     return 0.0;
 }
 
+uint32_t MethodSetup::list_nodes() const {
+    if (method_.kind != shadow::MethodKind::Exact) return 0;
+    return static_cast<const shadow::ExactLiPass*>(pass_.get())->stats().list_nodes;
+}
+
 Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::ShadowMethod& method,
                                                              shadow::ShadowSystem& shadows,
                                                              render::Renderer& renderer,

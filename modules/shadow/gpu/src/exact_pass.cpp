@@ -58,6 +58,14 @@ render::VisibilityMode ExactLiPass::mode() const {
 }
 
 Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
+    if (options_.stages == ExactStages::HullRaster && !raster_program_.valid()) {
+        // The diagnostic's empty list shader, built only when asked for.
+        auto e =
+            shaders.load("exact_list_empty", {"shadow/exact_hull.vert", "shadow/exact_list.frag"},
+                         {"EXACT_LIST_EMPTY 1"});
+        if (!e) return e.error();
+        raster_program_ = *e;
+    }
     const int words = sample_count(li_) / 32;
     if (resolve_program_.valid() && program_words_ == words) return {};
     auto q = shaders.load("wedge_quads", {"shadow/volume.vert", "shadow/quad_li.frag"});
@@ -72,11 +80,8 @@ Status ExactLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     if (!b) return b.error();
     auto m = shaders.load("exact_mark", {"fullscreen.vert", "shadow/exact_mark.frag"});
     if (!m) return m.error();
-    auto e = shaders.load("exact_list_empty", {"shadow/exact_hull.vert", "shadow/exact_list.frag"},
-                          {"EXACT_LIST_EMPTY 1"});
-    if (!e) return e.error();
     quad_program_ = *q, list_program_ = *l, resolve_program_ = *r, base_program_ = *b;
-    mark_program_ = *m, raster_program_ = *e;
+    mark_program_ = *m;
     program_words_ = words;
     return {};
 }
@@ -377,7 +382,10 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     both_fbos_.resize(n);
     if (!light_counts_)
         light_counts_ = gpu::Buffer::create(penumbra::limits::kMaxLights * sizeof(uint32_t));
-    counted_lights_ = std::min(n, size_t(penumbra::limits::kMaxLights));
+    // Without a list pass there is no node count to copy out (ExactStages::HardCount).
+    counted_lights_ = options_.stages == ExactStages::HardCount
+                          ? 0
+                          : std::min(n, size_t(penumbra::limits::kMaxLights));
     for (size_t k = 0; k < n; ++k) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));

@@ -14,7 +14,7 @@ render::VisibilityMode WedgeLiPass::mode() const {
 
 Status WedgeLiPass::ensure_programs(gpu::ShaderLibrary& shaders) {
     // The fragment shader's switches are compiled in (wedge_li.frag): one program per set.
-    const bool split = options_.split_hard;
+    const bool split = split_hard();
     // The gate saves work only with early stencil tests, which a depth-fetching shader cannot
     // have: with the gate, the copy.
     fetch_ = depth_copy_.fetch(options_.depth_fetch && !(split && options_.gate));
@@ -68,7 +68,7 @@ void draw_indices(uint32_t first, uint32_t count) {
 
 void WedgeLiPass::draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
                              float mix_scale) {
-    const bool split = options_.split_hard, gate = split && options_.gate;
+    const bool split = split_hard(), gate = split && options_.gate;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER); // reversed-Z: GREATER is nearer
     if (split && r.quad_count) {
@@ -136,7 +136,7 @@ void WedgeLiPass::upload() {
         new_store |= indices_.ensure_capacity(f.indices.size() * sizeof(uint32_t));
         indices_.update(0, std::span<const uint32_t>(f.indices));
     }
-    if (!f.quad_vertices.empty() && options_.split_hard) {
+    if (!f.quad_vertices.empty() && split_hard()) {
         if (quads_.ensure_capacity(f.quad_vertices.size() * sizeof(glm::vec4)) || !quad_vao_) {
             quad_vao_ = gpu::VertexArray::create();
             quad_vao_.attribute(0, 0, 4, GL_FLOAT);

@@ -52,6 +52,7 @@ public:
     // Whether this frame's method reads the shadow system (wedges, hard).
     bool shadow_update() const { return setup_ && setup_->needs_shadow_update(); }
     double method_upload_ms() const { return setup_ ? setup_->upload_ms() : 0.0; }
+    uint32_t method_list_nodes() const { return setup_ ? setup_->list_nodes() : 0; }
 
     // Multiplies every light's radius, for every method and the shading.
     void set_radius_scale(float scale) { radius_scale_ = scale; }

@@ -42,6 +42,8 @@ public:
     bool needs_shadow_update() const { return needs_update_; }
     render::VisibilityPass* pass() const { return pass_.get(); } // null for none without lit_li
     double upload_ms() const; // the pass's own CPU upload time last frame (0 if none)
+    // exact: the largest light's list entries, read back from the frame before (0 otherwise).
+    uint32_t list_nodes() const;
 
 private:
     friend Result<std::unique_ptr<MethodSetup>> configure_shadow_method(const shadow::ShadowMethod&,

@@ -21,8 +21,9 @@
 
 namespace penumbra::shadow {
 
-// Fill switches of the LI pass (README "Fill switches"). None changes what a pixel adds up to
-// beyond float rounding; each changes how much of the heavy shader runs, or what it costs.
+// Fill switches of the LI pass (README "Fill switches"). None but the raster_only diagnostic
+// changes what a pixel adds up to beyond float rounding; each changes how much of the heavy
+// shader runs, or what it costs.
 struct WedgePassOptions {
     // The hard part apart: the quads' crossings counted by rasterizing FrameShadows'
     // quad_vertices with a constant shader (±k, z-pass against the scene, depth clamp), the wedge
@@ -37,7 +38,8 @@ struct WedgePassOptions {
     bool depth_fetch = true;
     // Diagnostic, not a shadow: the hulls drawn as they are with a fragment shader that adds 0
     // and reads nothing, so a frame shows what rasterizing, testing and blending them costs
-    // alone, the floor under the pass (`--sweep fill` value 5). The LI is the eye's everywhere.
+    // alone, the floor under the pass (`--sweep fill` value 5). It overrides split_hard and the
+    // gate (no quads, no marking pass): the LI is the eye's everywhere.
     bool raster_only = false;
 };
 
@@ -55,6 +57,8 @@ public:
 
 private:
     Status ensure_programs(gpu::ShaderLibrary& shaders);
+    // Whether the quads count the hard part (raster_only draws no quads).
+    bool split_hard() const { return options_.split_hard && !options_.raster_only; }
     void upload();                               // the frame's wedges, hull vertices, indices
     void draw_layers(render::FrameContext& ctx); // per light, mix or both, as li_.mode asks
     void draw_light(render::FrameContext& ctx, const LightShadowRange& r, float scale,
@@ -63,7 +67,7 @@ private:
     const FrameShadows& frame_;
     const LiSettings& li_;
     gpu::ProgramHandle program_, quad_program_, gate_program_; // program_: this frame's variant
-    // falloff | round << 1 | split_hard << 2 | depth fetch << 3
+    // falloff | round << 1 | split_hard << 2 | depth fetch << 3 | raster_only << 4
     std::array<gpu::ProgramHandle, 32> programs_;
     bool fetch_ = false; // this frame's program reads the depth buffer (DepthCopy::fetch)
     WedgePassOptions options_;
