@@ -6,6 +6,7 @@
 #include "penumbra/core/log.hpp"
 
 #include <cstdio>
+#include <iterator>
 #include <sstream>
 
 namespace penumbra::flythrough {
@@ -13,6 +14,11 @@ namespace penumbra::flythrough {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Whether a sweep value names one of `count` numbered settings (0, 1, ..., count - 1).
+bool is_setting(double v, size_t count) {
+    return v >= 0 && v < double(count) && v == int(v);
+}
 
 int fail(const Error& e, int code = 1) {
     std::fprintf(stderr, "penumbra-flythrough: %s\n", e.message.c_str());
@@ -209,7 +215,9 @@ int run_sweep(const Options& opt) {
             // The LI pass's fill switches: 0 off, 1 split_hard, 2 + gate (WedgePassOptions), 3
             // half-resolution visibility (RendererOptions), 4 the depth from a copy; 5 the
             // hulls with an empty shader, the floor under the pass (a diagnostic).
-            if (!(v == 0 || v == 1 || v == 2 || v == 3 || v == 4 || v == 5))
+            static constexpr const char* kFill[] = {"off",  "split", "gate",
+                                                    "half", "copy",  "floor"};
+            if (!is_setting(v, std::size(kFill)))
                 return fail(Error::make(Errc::InvalidArgument,
                                         "--sweep fill: {} is not 0 (off), 1 (split), 2 (gate), "
                                         "3 (half), 4 (depth copy) or 5 (floor)",
@@ -219,20 +227,18 @@ int run_sweep(const Options& opt) {
                                .depth_fetch = v != 4,
                                .raster_only = v == 5};
             spec.li_half = v == 3;
-            static constexpr const char* kFill[] = {"off",  "split", "gate",
-                                                    "half", "copy",  "floor"};
             spec.label = fmt::format("fill={}", kFill[int(v)]);
         } else if (opt.sweep == "exact-stages") {
             // How much of exact's pass runs (ExactPassOptions::stages): the stages' costs are
             // the differences of neighbouring values.
-            if (!(v == 0 || v == 1 || v == 2 || v == 3))
+            static constexpr const char* kStages[] = {"all", "no-resolve", "hull-raster",
+                                                      "hard-count"};
+            if (!is_setting(v, std::size(kStages)))
                 return fail(Error::make(Errc::InvalidArgument,
                                         "--sweep exact-stages: {} is not 0 (all), 1 (no resolve), "
                                         "2 (hull raster) or 3 (hard count)",
                                         v));
             spec.exact_stages = shadow::ExactStages(int(v));
-            static constexpr const char* kStages[] = {"all", "no-resolve", "hull-raster",
-                                                      "hard-count"};
             spec.label = fmt::format("exact-stages={}", kStages[int(v)]);
         } else {
             if (!(v >= 0 && v <= 1e4))

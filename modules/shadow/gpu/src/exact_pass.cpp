@@ -382,14 +382,13 @@ void ExactLiPass::execute(render::FrameContext& ctx) {
     both_fbos_.resize(n);
     if (!light_counts_)
         light_counts_ = gpu::Buffer::create(penumbra::limits::kMaxLights * sizeof(uint32_t));
+    const ExactStages stages = options_.stages;
     // Without a list pass there is no node count to copy out (ExactStages::HardCount).
-    counted_lights_ = options_.stages == ExactStages::HardCount
-                          ? 0
-                          : std::min(n, size_t(penumbra::limits::kMaxLights));
+    counted_lights_ =
+        stages == ExactStages::HardCount ? 0 : std::min(n, size_t(penumbra::limits::kMaxLights));
     for (size_t k = 0; k < n; ++k) {
         const LightShadowRange& r = frame_.lights[k];
         ctx.timer.begin(fmt::format("li_light{}", k));
-        const ExactStages stages = options_.stages;
         hard_count(ctx, r);
         if (stages != ExactStages::HardCount) build_lists(ctx, r, k);
         if (k < counted_lights_)
